@@ -1,0 +1,6 @@
+find_package(CLI11 2.1 REQUIRED)
+foreach(area cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

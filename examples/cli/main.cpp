@@ -1,0 +1,24 @@
+// The `ece` command-line tool: one binary, one subcommand per file (cmd_*.cpp).
+#include <algorithm>
+#include <iostream>
+
+#include "command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ece — motion generation with environmental constraints"};
+  app.set_version_flag("--version", "ece 0.1.0");
+  app.require_subcommand(1);
+  auto& commands = ece::cli::registry();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  for (const auto& c : commands) c.setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Error& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "ece: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

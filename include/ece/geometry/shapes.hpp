@@ -1,0 +1,108 @@
+// ece/geometry/shapes.hpp — the primitive shapes of the collision core.
+//
+// Usage:
+//   ece::geometry::Shape s = ece::geometry::Box{{0.25, 0.25, 0.25}};
+//   ece::geometry::Pose X = ece::geometry::Pose::Identity();
+//   auto box = ece::geometry::aabb(s, X);
+//
+// Every shape is described in its own frame; a Pose (rigid isometry) places it in the
+// world. Planar problems use the same 3-D shapes (the original models the 2-DOF gripper
+// and its scene as 0.5-thick boxes), so there is one collision core for all robots.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+
+namespace ece::geometry {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Pose = Eigen::Isometry3d;
+
+/// Ball of the given radius centred at the frame origin.
+struct Sphere {
+  double radius = 0.0;
+};
+
+/// Box centred at the frame origin with the given half extents along the frame axes.
+struct Box {
+  Vec3 half_extents = Vec3::Zero();
+};
+
+/// Segment along the frame's z axis from -half_length to +half_length, swept by a ball.
+struct Capsule {
+  double radius = 0.0;
+  double half_length = 0.0;
+};
+
+/// Solid half-space { x : normal . x <= offset } in the frame; normal is unit length.
+struct HalfSpace {
+  Vec3 normal = Vec3::UnitZ();
+  double offset = 0.0;
+};
+
+using Shape = std::variant<Sphere, Box, Capsule, HalfSpace>;
+
+/// Axis-aligned bounding box in world coordinates (empty when min > max).
+struct Aabb {
+  Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+
+  bool overlaps(const Aabb& o, double margin = 0.0) const {
+    return (min.array() - margin <= o.max.array()).all() &&
+           (o.min.array() - margin <= max.array()).all();
+  }
+  void extend(const Aabb& o) {
+    min = min.cwiseMin(o.min);
+    max = max.cwiseMax(o.max);
+  }
+  void extend(const Vec3& p) {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  Vec3 center() const { return 0.5 * (min + max); }
+};
+
+/// World-frame bounding box of a placed shape. A half-space is unbounded except where its
+/// normal is axis-aligned, where one side of the box is exact.
+inline Aabb aabb(const Shape& shape, const Pose& pose) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  return std::visit(
+      [&](const auto& s) -> Aabb {
+        using S = std::decay_t<decltype(s)>;
+        const Vec3 c = pose.translation();
+        if constexpr (std::is_same_v<S, Sphere>) {
+          return {c.array() - s.radius, c.array() + s.radius};
+        } else if constexpr (std::is_same_v<S, Box>) {
+          const Vec3 r = pose.linear().cwiseAbs() * s.half_extents;
+          return {c - r, c + r};
+        } else if constexpr (std::is_same_v<S, Capsule>) {
+          const Vec3 r = (pose.linear().col(2) * s.half_length).cwiseAbs();
+          return {c.array() - r.array() - s.radius, c.array() + r.array() + s.radius};
+        } else {
+          Aabb b{Vec3::Constant(-inf), Vec3::Constant(inf)};
+          const Vec3 n = pose.linear() * s.normal;
+          const double d = s.offset + n.dot(c);
+          for (int i = 0; i < 3; ++i) {
+            if (std::abs(std::abs(n[i]) - 1.0) < 1e-12) {
+              if (n[i] > 0) b.max[i] = d / n[i];
+              else b.min[i] = d / n[i];
+            }
+          }
+          return b;
+        }
+      },
+      shape);
+}
+
+/// Short name of the shape kind, for messages and files ("sphere", "box", ...).
+inline std::string_view kindName(const Shape& shape) {
+  constexpr std::string_view names[] = {"sphere", "box", "capsule", "halfspace"};
+  return names[shape.index()];
+}
+
+}  // namespace ece::geometry

@@ -1,0 +1,68 @@
+// ece/robot/robot.hpp — what the planners need from a robot, stated as a concept.
+//
+// Usage:
+//   template <ece::robot::Robot R> void f(const R& robot, const typename R::Configuration& q) {
+//     std::vector<ece::geometry::Pose> X(robot.bodies().size());
+//     robot.bodyPoses(q, X);               // world pose of every collision body
+//     auto J = robot.jacobian(q, robot.toolLink(), robot.toolPose(q).translation());
+//   }
+//
+// A robot model is immutable (Pinocchio's Model): it holds kinematics, limits and the
+// collision bodies; a configuration is a fixed-size Eigen vector. Bodies flagged as sensors
+// are the only parts allowed to touch the environment (paper §3, C_valid).
+#pragma once
+
+#include <Eigen/Core>
+#include <concepts>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ece/geometry/shapes.hpp"
+
+namespace ece::robot {
+
+/// A collision body rigidly attached to a link of the robot.
+struct Body {
+  std::string name;
+  int link = 0;                      ///< index into linkPoses(); the last link carries the tool
+  geometry::Shape shape;
+  geometry::Pose offset = geometry::Pose::Identity();  ///< body frame in the link frame
+  bool is_sensor = false;            ///< may touch the environment (tactile patch, ball tool)
+};
+
+/// Pairs of bodies that may not touch each other (self-collision), by body index.
+using SelfCollisionPairs = std::vector<std::pair<int, int>>;
+
+template <class R>
+concept Robot = requires(const R& r, const typename R::Configuration& q, int link,
+                         const geometry::Vec3& p, std::span<geometry::Pose> out) {
+  typename R::Configuration;
+  typename R::Jacobian;
+  { R::kDof } -> std::convertible_to<int>;
+  { r.name() } -> std::convertible_to<std::string>;
+  { r.lowerLimits() } -> std::convertible_to<typename R::Configuration>;
+  { r.upperLimits() } -> std::convertible_to<typename R::Configuration>;
+  { r.linkCount() } -> std::convertible_to<int>;
+  { r.toolLink() } -> std::convertible_to<int>;
+  /// World pose of the tool frame (TCP).
+  { r.toolPose(q) } -> std::convertible_to<geometry::Pose>;
+  /// World pose of every link frame, out.size() == linkCount().
+  r.linkPoses(q, out);
+  /// Geometric Jacobian (rows: linear velocity of world point p fixed to `link`, then
+  /// angular velocity), 6 x kDof, in the world frame.
+  { r.jacobian(q, link, p) } -> std::convertible_to<typename R::Jacobian>;
+  { r.bodies() } -> std::convertible_to<std::span<const Body>>;
+  /// World pose of every body, out.size() == bodies().size().
+  r.bodyPoses(q, out);
+  { r.selfCollisionPairs() } -> std::convertible_to<const SelfCollisionPairs&>;
+};
+
+/// True when every joint is inside its limits (inclusive).
+template <Robot R>
+bool withinLimits(const R& r, const typename R::Configuration& q) {
+  return (q.array() >= r.lowerLimits().array()).all() &&
+         (q.array() <= r.upperLimits().array()).all();
+}
+
+}  // namespace ece::robot

@@ -1,0 +1,23 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One Catch2 main, compiled once and shared by every test executable.
+add_library(ece_catch_main STATIC catch_main.cpp)
+target_link_libraries(ece_catch_main PUBLIC Catch2::Catch2 ece_warnings)
+
+# ece_add_test(<name> <sources...> [LIBS <libs...>])
+# Builds test_<name> and registers its Catch2 test cases with ctest.
+function(ece_add_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(test_${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(test_${name} PRIVATE ece::ece ece_catch_main ece_warnings ${T_LIBS})
+  target_compile_definitions(test_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 900)
+endfunction()
+
+# Each area owns its folder.
+foreach(area geometry robot scene io viz belief sensing policy planning workspace sequencing granular stats cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
