@@ -1,0 +1,2 @@
+ece_add_test(robot_kinematics test_kinematics.cpp)
+ece_add_test(robot_collision_model test_collision_model.cpp)
