@@ -25,6 +25,8 @@ enum class NoiseKind { Paper, GainError };
 struct RobotSpec {
   std::string type;                                ///< "planar_gripper" | "wam"
   geometry::Vec3 base_offset = geometry::Vec3::Zero();  ///< world translation of the base
+  Eigen::VectorXd lower_limits;  ///< joint limits overriding the robot's own; empty: keep them
+  Eigen::VectorXd upper_limits;
 };
 
 struct StartSpec {

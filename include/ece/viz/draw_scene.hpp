@@ -81,7 +81,7 @@ inline void drawShape(Canvas& c, const geometry::Shape& shape, const geometry::P
 }
 
 struct SceneStyle {
-  Style obstacle{.fill = "#b9b4a8", .stroke = "#5c5850", .stroke_width = 0.8};
+  Style obstacle = style("#b9b4a8", "#5c5850", 0.8);
   bool label_obstacles = false;
 };
 
@@ -101,8 +101,8 @@ inline void drawScene(Canvas& c, const scene::Scene& scene, const SceneStyle& st
 }
 
 struct RobotStyle {
-  Style body{.fill = "#8fa8c8", .stroke = "#2e4a6e", .stroke_width = 0.8, .opacity = 0.85};
-  Style sensor{.fill = "#f0a040", .stroke = "#8a4a00", .stroke_width = 0.8, .opacity = 0.9};
+  Style body = style("#8fa8c8", "#2e4a6e", 0.8, 0.85);
+  Style sensor = style("#f0a040", "#8a4a00", 0.8, 0.9);
 };
 
 /// The robot's collision bodies at q; sensor bodies in the sensor style.

@@ -42,10 +42,10 @@ struct View {
     v.title = "side (x, z)";
     return v;
   }
-  static View front() {  ///< looking along -x: (y, z), +x toward the viewer
+  static View front() {  ///< from behind the robot looking along +x: (-y, z)
     View v;
-    v.P << 0, 1, 0, 0, 0, 1;
-    v.title = "front (y, z)";
+    v.P << 0, -1, 0, 0, 0, 1;
+    v.title = "front (-y, z), looking along +x";
     return v;
   }
   Vec2 project(const Vec3& p) const { return P * p; }
@@ -58,6 +58,17 @@ struct Style {
   double opacity = 1.0;
   std::string extra;          ///< raw attributes appended to the element
 };
+
+/// A style from its colours (keeps call sites free of partial designated initialisers).
+inline Style style(std::string fill, std::string stroke = "none", double stroke_width = 1.0,
+                   double opacity = 1.0) {
+  Style s;
+  s.fill = std::move(fill);
+  s.stroke = std::move(stroke);
+  s.stroke_width = stroke_width;
+  s.opacity = opacity;
+  return s;
+}
 
 /// One panel: world-space drawing commands rendered into a pixel rectangle.
 class Canvas {

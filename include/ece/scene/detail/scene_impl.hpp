@@ -1,0 +1,238 @@
+// ece/scene/detail/scene_impl.hpp — Scene construction, broad phase and scene queries.
+// Included at the end of ece/scene/scene.hpp; not meant to be included on its own.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+#include "ece/scene/scene.hpp"
+
+namespace ece::scene {
+
+namespace detail {
+
+inline bool isBounded(const geometry::Aabb& b) {
+  return b.min.allFinite() && b.max.allFinite() && (b.min.array() <= b.max.array()).all();
+}
+
+/// Distance from p to an axis-aligned box (0 inside): the broad-phase lower bound.
+inline double boxDistance(const geometry::Aabb& b, const geometry::Vec3& p) {
+  const geometry::Vec3 d = (b.min - p).cwiseMax(p - b.max).cwiseMax(0.0);
+  return d.norm();
+}
+
+/// Exact signed distance from a point to a placed shape (negative inside). A dedicated
+/// point query keeps clearance() independent of the pairwise kernels.
+inline double pointSignedDistance(const geometry::Shape& shape, const geometry::Pose& X,
+                                  const geometry::Vec3& p) {
+  const geometry::Vec3 l = X.inverse() * p;
+  return std::visit(
+      [&](const auto& s) -> double {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, geometry::Sphere>) {
+          return l.norm() - s.radius;
+        } else if constexpr (std::is_same_v<S, geometry::Box>) {
+          const geometry::Vec3 q = l.cwiseAbs() - s.half_extents;
+          const double outside = q.cwiseMax(0.0).norm();
+          const double inside = std::min(q.maxCoeff(), 0.0);
+          return outside + inside;
+        } else if constexpr (std::is_same_v<S, geometry::Capsule>) {
+          const double z = std::clamp(l.z(), -s.half_length, s.half_length);
+          return (l - geometry::Vec3(0, 0, z)).norm() - s.radius;
+        } else {
+          return s.normal.dot(l) - s.offset;
+        }
+      },
+      shape);
+}
+
+}  // namespace detail
+
+inline Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
+                    std::vector<Surface> surfaces)
+    : name_(std::move(name)), obstacles_(std::move(obstacles)), surfaces_(std::move(surfaces)) {
+  const int n = static_cast<int>(obstacles_.size());
+  boxes_.reserve(n);
+  std::vector<int> bounded;
+  for (int i = 0; i < n; ++i) {
+    boxes_.push_back(geometry::aabb(obstacles_[i].shape, obstacles_[i].pose));
+    if (detail::isBounded(boxes_.back())) {
+      bounded.push_back(i);
+      bounds_.extend(boxes_.back());
+    } else {
+      unbounded_.push_back(i);
+    }
+  }
+  surfaces_of_.assign(n, {});
+  for (int s = 0; s < static_cast<int>(surfaces_.size()); ++s) {
+    const int o = surfaces_[s].obstacle;
+    if (o < 0 || o >= n)
+      throw std::invalid_argument("Scene '" + name_ + "': surface '" + surfaces_[s].name +
+                                  "' names obstacle index " + std::to_string(o) + " of " +
+                                  std::to_string(n));
+    surfaces_of_[o].push_back(s);
+  }
+  if (bounded.empty()) return;
+
+  // Static BVH, built top-down: split at the median centroid along the widest centroid axis,
+  // leaves of at most two obstacles.
+  order_ = std::move(bounded);
+  nodes_.reserve(2 * order_.size());
+  auto build = [&](auto&& self, int first, int count) -> int {
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({});
+    geometry::Aabb box, centroids;
+    for (int k = first; k < first + count; ++k) {
+      box.extend(boxes_[order_[k]]);
+      centroids.extend(boxes_[order_[k]].center());
+    }
+    nodes_[id].box = box;
+    if (count <= 2) {
+      nodes_[id].first = first;
+      nodes_[id].count = count;
+      return id;
+    }
+    int axis = 0;
+    (centroids.max - centroids.min).maxCoeff(&axis);
+    const int half = count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + first + half,
+                     order_.begin() + first + count, [&](int a, int b) {
+                       const double ca = boxes_[a].center()[axis], cb = boxes_[b].center()[axis];
+                       return ca < cb || (ca == cb && a < b);
+                     });
+    const int left = self(self, first, half);
+    const int right = self(self, first + half, count - half);
+    nodes_[id].left = left;
+    nodes_[id].right = right;
+    return id;
+  };
+  build(build, 0, static_cast<int>(order_.size()));
+}
+
+inline void Scene::candidates(const geometry::Aabb& box, double margin,
+                              std::vector<int>& out) const {
+  out.clear();
+  for (int i : unbounded_)
+    if (boxes_[i].overlaps(box, margin)) out.push_back(i);
+  if (nodes_.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!node.box.overlaps(box, margin)) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k)
+        if (boxes_[order_[k]].overlaps(box, margin)) out.push_back(order_[k]);
+    } else {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+inline double Scene::clearance(const geometry::Vec3& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i : unbounded_)
+    best = std::min(best, detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p));
+  if (nodes_.empty()) return best;
+  // Depth-first with the box distance as a lower bound; nearer child first.
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (detail::boxDistance(node.box, p) >= best) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const Obstacle& o = obstacles_[order_[k]];
+        best = std::min(best, detail::pointSignedDistance(o.shape, o.pose, p));
+      }
+    } else {
+      const double dl = detail::boxDistance(nodes_[node.left].box, p);
+      const double dr = detail::boxDistance(nodes_[node.right].box, p);
+      if (dl < dr) {
+        stack[top++] = node.right;
+        stack[top++] = node.left;
+      } else {
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+      }
+    }
+  }
+  return best;
+}
+
+inline int Scene::surfaceOf(int obstacle, const geometry::Contact& c) const {
+  if (obstacle < 0 || obstacle >= static_cast<int>(surfaces_of_.size())) return -1;
+  // The contact point sits midway between the deepest points, so up to half the depth off
+  // the plane; normals at edges blend two faces, hence the 45° cone.
+  constexpr double kMinAlignment = 0.7071;
+  const double plane_tol = 1e-3 + c.penetration_depth;
+  int best = -1;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int s : surfaces_of_[obstacle]) {
+    const Surface& f = surfaces_[s];
+    const double align = f.normal.dot(c.normal);
+    const double off = std::abs(f.normal.dot(c.point - f.point));
+    if (align < kMinAlignment || off > plane_tol) continue;
+    const double score = align - off;
+    if (score > best_score) {
+      best_score = score;
+      best = s;
+    }
+  }
+  return best;
+}
+
+inline bool collideBodies(const Scene& scene, std::span<const robot::Body> bodies,
+                          std::span<const geometry::Pose> poses, const ContactQuery& query,
+                          std::vector<BodyContact>& out) {
+  if (poses.size() != bodies.size())
+    throw std::invalid_argument("collideBodies: " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(bodies.size()) + " bodies");
+  thread_local std::vector<int> cand;
+  const geometry::CollisionRequest req{query.enable_contact, query.security_margin};
+  const auto obstacles = scene.obstacles();
+  bool found = false;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    scene.candidates(geometry::aabb(bodies[b].shape, poses[b]), query.security_margin, cand);
+    for (int o : cand) {
+      geometry::CollisionResult res;
+      if (geometry::collide(bodies[b].shape, poses[b], obstacles[o].shape, obstacles[o].pose, req,
+                            res)) {
+        out.push_back({static_cast<int>(b), o, res.contact});
+        found = true;
+        if (query.stop_at_first) return true;
+      }
+    }
+  }
+  return found;
+}
+
+inline bool selfCollides(std::span<const robot::Body> bodies, std::span<const geometry::Pose> poses,
+                         const robot::SelfCollisionPairs& pairs) {
+  const int n = static_cast<int>(bodies.size());
+  if (static_cast<int>(poses.size()) != n)
+    throw std::invalid_argument("selfCollides: " + std::to_string(poses.size()) + " poses for " +
+                                std::to_string(n) + " bodies");
+  for (const auto& [a, b] : pairs) {
+    if (a < 0 || b < 0 || a >= n || b >= n)
+      throw std::invalid_argument("selfCollides: pair (" + std::to_string(a) + ", " +
+                                  std::to_string(b) + ") out of range");
+    if (!geometry::aabb(bodies[a].shape, poses[a])
+             .overlaps(geometry::aabb(bodies[b].shape, poses[b])))
+      continue;
+    geometry::CollisionResult res;
+    if (geometry::collide(bodies[a].shape, poses[a], bodies[b].shape, poses[b], {}, res))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace ece::scene

@@ -1,0 +1,1 @@
+ece_add_test(io test_problem_io.cpp)

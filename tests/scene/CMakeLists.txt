@@ -1,0 +1,2 @@
+ece_add_test(scene test_scene.cpp)
+ece_add_test(scene_data test_scene_data.cpp)

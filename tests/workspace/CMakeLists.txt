@@ -1,0 +1,7 @@
+ece_add_test(workspace_wavefront test_sphere_wavefront.cpp)
+ece_add_test(workspace_problems test_wavefront_problems.cpp)
+
+# Writes docs/wavefront_<problem>.svg: ece_wavefront_svg [problem-dir] [out-dir]
+add_executable(ece_wavefront_svg wavefront_svg.cpp)
+target_link_libraries(ece_wavefront_svg PRIVATE ece::ece ece_warnings)
+target_compile_definitions(ece_wavefront_svg PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
