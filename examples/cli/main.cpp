@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
   for (const auto& c : commands) c.setup(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // CLI11's exit() prints nothing for RuntimeError; our subcommands put the reason in it.
+    if (*e.what() != '\0') std::cerr << "ece: error: " << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const CLI::Error& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

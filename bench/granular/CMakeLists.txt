@@ -1,0 +1,5 @@
+ece_add_bench(granular_pile_push bench_pile_push.cpp)
+if(ECE_HAVE_BULLET)
+  target_link_libraries(bench_granular_pile_push PRIVATE ece_peer_bullet)
+  target_compile_definitions(bench_granular_pile_push PRIVATE ECE_HAVE_BULLET=1)
+endif()

@@ -1,0 +1,160 @@
+// ece/granular/study.hpp — the three hypotheses of §7 as sets of trial conditions, run in parallel.
+//
+// Usage:
+//   auto study = ece::granular::make_study("h1");                 // conditions of Hypothesis 1
+//   auto out = ece::granular::run_study(study, 50, seed, threads, progress);
+//   // out.results[condition][trial]; out.summary(...) via stats
+//
+// H1: roll success of free piles of N in {1, 5, 10, 14, 15} 180 g balls (Spearman, logistic fit).
+// H2: grasp success (exactly one ball) of 18 light / heavy balls beside a wall, pile- versus
+//     object-centred approach (Fisher's exact test, one-sided).
+// H3: grasp success (at least one ball) of 18 light balls with no wall, 270, 180, 90 deg corners
+//     (Spearman against the constraint order).
+// Trial seeds come from mix_seed(seed, condition, trial) only, so results do not depend on the
+// number of threads.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <ece/granular/trial.hpp>
+
+namespace ece::granular {
+
+struct Condition {
+  std::string label;
+  double x = 0.0;  ///< numeric predictor (cardinality, constraint level, ...)
+  TrialConfig config;
+  int seed_index = -1;  ///< condition index used for trial seeds (-1: its position in the study)
+};
+
+enum class Metric { roll, grasp_any, grasp_single };
+
+inline const char* to_string(Metric m) {
+  return m == Metric::roll        ? "roll_success"
+         : m == Metric::grasp_any ? "grasp_success_any"
+                                  : "grasp_success_single";
+}
+
+struct Study {
+  std::string name;
+  Metric metric = Metric::roll;
+  std::vector<Condition> conditions;
+};
+
+inline bool success(const TrialResult& r, Metric m) {
+  switch (m) {
+    case Metric::roll:
+      return r.roll_success;
+    case Metric::grasp_any:
+      return r.grasped >= 1;
+    case Metric::grasp_single:
+      return r.grasped == 1;
+  }
+  return false;
+}
+
+inline Study make_study(const std::string& name, const TrialConfig& base = {},
+                        const std::vector<int>& h1_balls = {1, 5, 10, 14, 15}) {
+  Study s;
+  s.name = name;
+  if (name == "h1") {
+    s.metric = Metric::roll;
+    for (int n : h1_balls) {
+      Condition c{"N=" + std::to_string(n), static_cast<double>(n), base};
+      c.config.balls = n;
+      c.config.ball_mass = 0.18;
+      c.config.layout = Layout::free;
+      s.conditions.push_back(c);
+    }
+  } else if (name == "h2") {
+    s.metric = Metric::grasp_single;
+    for (double mass : {0.06, 0.18})
+      for (bool obj : {false, true}) {
+        Condition c{std::string(mass < 0.1 ? "light" : "heavy") +
+                        (obj ? " object-centred" : " pile-centred"),
+                    obj ? 1.0 : 0.0, base};
+        c.config.balls = 18;
+        c.config.ball_mass = mass;
+        c.config.layout = Layout::wall;
+        c.config.object_centred = obj;
+        s.conditions.push_back(c);
+      }
+  } else if (name == "h3") {
+    s.metric = Metric::grasp_any;
+    const Layout ls[] = {Layout::free, Layout::corner270, Layout::wall, Layout::corner90};
+    for (int k = 0; k < 4; ++k) {
+      Condition c{to_string(ls[k]), static_cast<double>(k), base};
+      c.config.balls = 18;
+      c.config.ball_mass = 0.06;
+      c.config.layout = ls[k];
+      c.config.diagonal_approach = (ls[k] == Layout::free);  // along the bisector like the corners
+      s.conditions.push_back(c);
+    }
+  } else {
+    throw std::invalid_argument("granular study: hypothesis '" + name + "' is not h1, h2 or h3");
+  }
+  for (std::size_t k = 0; k < s.conditions.size(); ++k)
+    s.conditions[k].seed_index = static_cast<int>(k);
+  return s;
+}
+
+struct StudyOutput {
+  std::vector<std::vector<TrialResult>> results;  ///< [condition][trial]
+  double wall_seconds = 0.0;
+};
+
+/// Runs every (condition, trial) job on `threads` std::threads; `progress(done, total)` is called
+/// from worker threads under a mutex. Positions are kept for trial 0 of each condition.
+inline StudyOutput run_study(const Study& s, int trials, std::uint64_t seed, int threads,
+                             const std::function<void(int, int)>& progress = {}) {
+  if (trials < 1) throw std::invalid_argument("run_study: trials = " + std::to_string(trials));
+  if (threads < 1) throw std::invalid_argument("run_study: threads = " + std::to_string(threads));
+  const auto t0 = std::chrono::steady_clock::now();
+  StudyOutput out;
+  const int nc = static_cast<int>(s.conditions.size());
+  out.results.assign(static_cast<std::size_t>(nc),
+                     std::vector<TrialResult>(static_cast<std::size_t>(trials)));
+  const int total = nc * trials;
+  std::atomic<int> next{0};
+  int done = 0;
+  std::mutex mu;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const int job = next++;
+      if (job >= total) return;
+      const int c = job / trials, t = job % trials;
+      try {
+        TrialConfig cfg = s.conditions[static_cast<std::size_t>(c)].config;
+        cfg.keep_positions = (t == 0);
+        const int si = s.conditions[static_cast<std::size_t>(c)].seed_index;
+        auto r = run_trial(cfg, mix_seed(seed, static_cast<std::uint64_t>(si >= 0 ? si : c),
+                                         static_cast<std::uint64_t>(t)));
+        std::lock_guard<std::mutex> lock(mu);
+        out.results[static_cast<std::size_t>(c)][static_cast<std::size_t>(t)] = std::move(r);
+        ++done;
+        if (progress) progress(done, total);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        next = total;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 0; k < std::min(threads, total); ++k) pool.emplace_back(worker);
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace ece::granular

@@ -1,0 +1,153 @@
+// ece/granular/world.hpp — rigid-sphere DEM world: spheres, static/kinematic half-spaces and boxes.
+//
+// Usage:
+//   ece::granular::World w({.rule = ece::granular::CombineRule::pybullet});
+//   int ball = w.add_material(ece::granular::tennis_ball(0.18));
+//   int wood = w.add_material(ece::granular::rigid_surface("table"));
+//   w.add_half_space({0, 0, 0}, {0, 0, 1}, wood);               // table z >= 0 is free space
+//   w.add_sphere({0, 0, 0.1}, 0.027, ball);
+//   w.finalize();                                               // pair table, dt, COR calibration
+//   w.advance(1.0);                                             // simulate one second
+//
+// Model (docs/granular.md): Hertz normal force with calibrated damping (contact.hpp), Mindlin
+// tangential spring with history capped by Coulomb friction, rolling and spinning springs with
+// sliders (EPSD/SDS form), velocity Verlet. Contact history lives in two generation-stamped
+// hash tables (contact_table.hpp); a uniform cell grid is the broad phase above
+// options.grid_threshold spheres. Steps allocate nothing once the world is finalised.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ece/granular/contact.hpp>
+#include <ece/granular/contact_table.hpp>
+#include <ece/granular/material.hpp>
+
+namespace ece::granular {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+struct Sphere {
+  Vec3 x = Vec3::Zero();  ///< centre
+  Vec3 v = Vec3::Zero();  ///< linear velocity
+  Vec3 w = Vec3::Zero();  ///< angular velocity
+  double radius = 0.0;
+  double mass = 0.0;
+  double inertia = 0.0;  ///< kappa m r^2
+  int material = 0;
+};
+
+enum class BodyKind { half_space, box };
+
+/// A static or kinematic body. Half-space: solid where (x - center) . normal < 0.
+/// Box: solid |R^T (x - center)| <= half_extents componentwise.
+struct Body {
+  BodyKind kind = BodyKind::box;
+  int material = 0;
+  bool enabled = true;
+  bool kinematic = false;
+  Vec3 center = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+  Vec3 half_extents = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  Vec3 velocity = Vec3::Zero();          ///< of `center` (kinematic bodies)
+  Vec3 angular_velocity = Vec3::Zero();  ///< about `center`
+  Vec3 force = Vec3::Zero();             ///< force the spheres exerted on it in the last step
+  int contacts = 0;                      ///< sphere contacts in the last step
+  std::string name;
+};
+
+struct WorldOptions {
+  CombineRule rule = CombineRule::physical;
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  double dt = 0.0;                  ///< 0: notes §2.6 rule dt = min(0.2 t_R, t_c / 50)
+  double max_impact_speed = 2.5;    ///< for the dt rule [m/s]
+  double calibration_speed = 1.0;   ///< impact speed of the COR calibration collision [m/s]
+  double rolling_damping = 0.3;     ///< rolling/spinning dashpot as a fraction of critical
+  double tangential_damping = 1.0;  ///< scales the Hertz-consistent tangential dashpot
+  /// Bullet-style velocity damping: v *= (1 - d)^dt each step (PyBullet default 0.04).
+  double linear_damping = 0.0;
+  double angular_damping = 0.0;
+  int grid_threshold = 100;  ///< use the cell grid above this many spheres
+};
+
+class World {
+ public:
+  explicit World(WorldOptions options = {}) : opt_(std::move(options)) {}
+
+  int add_material(const Material& m);
+  int add_sphere(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero(),
+                 const Vec3& w = Vec3::Zero());
+  int add_half_space(const Vec3& point, const Vec3& normal, int material, std::string name = {});
+  int add_box(const Vec3& center, const Mat3& rotation, const Vec3& half_extents, int material,
+              bool kinematic = false, std::string name = {});
+  /// Pose and velocity of a kinematic body for the next step.
+  void set_kinematic_state(int body, const Vec3& center, const Mat3& rotation, const Vec3& velocity,
+                           const Vec3& angular_velocity);
+  void set_enabled(int body, bool enabled) {
+    bodies_.at(static_cast<std::size_t>(body)).enabled = enabled;
+  }
+
+  /// Builds the pair table, picks dt and calibrates the damping of every sphere-bearing pair.
+  /// Called by step() if needed; spheres of new materials cannot be added afterwards.
+  void finalize();
+  void step();
+  void advance(double duration);
+
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const WorldOptions& options() const { return opt_; }
+  std::vector<Sphere>& spheres() { return spheres_; }
+  const std::vector<Sphere>& spheres() const { return spheres_; }
+  Body& body(int i) { return bodies_.at(static_cast<std::size_t>(i)); }
+  const Body& body(int i) const { return bodies_.at(static_cast<std::size_t>(i)); }
+  int body_count() const { return static_cast<int>(bodies_.size()); }
+  const Material& material(int i) const { return materials_.at(static_cast<std::size_t>(i)); }
+  int material_count() const { return static_cast<int>(materials_.size()); }
+  const PairParams& pair(int a, int b) const {
+    return pairs_.at(static_cast<std::size_t>(a * static_cast<int>(materials_.size()) + b));
+  }
+  /// Pairs that carry a sphere and were calibrated, as (material a, material b).
+  const std::vector<std::pair<int, int>>& calibrated_pairs() const { return calibrated_; }
+
+  double kinetic_energy() const;
+  double max_speed() const;
+  std::size_t contact_count() const { return prev_.size(); }
+  long new_contacts() const { return new_contacts_; }  ///< contacts begun since construction
+
+ private:
+  void resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
+               const Vec3& w_other, double r_star, double m_star, double i_red, const PairParams& p,
+               std::uint64_t key, Vec3& force, Vec3& torque_i, Vec3& couple);
+  void sphere_sphere(int i, int j);
+  void sphere_body(int i, int b);
+  void compute_forces();
+  void all_pairs();
+  void grid_pairs();
+
+  WorldOptions opt_;
+  std::vector<Material> materials_;
+  std::vector<PairParams> pairs_;
+  std::vector<std::pair<int, int>> calibrated_;
+  std::vector<Sphere> spheres_;
+  std::vector<Body> bodies_;
+  std::vector<Vec3> force_, torque_;
+  ContactTable prev_, cur_;
+  // cell grid
+  std::vector<int> cell_start_, cell_items_, sphere_cell_;
+  bool finalized_ = false;
+  bool forces_valid_ = false;
+  double dt_ = 0.0, time_ = 0.0;
+  double lin_factor_ = 1.0, ang_factor_ = 1.0;
+  long steps_ = 0, new_contacts_ = 0;
+};
+
+}  // namespace ece::granular
+
+#include <ece/granular/detail/world_impl.hpp>

@@ -1,0 +1,1 @@
+ece_add_test(stats test_stats.cpp)

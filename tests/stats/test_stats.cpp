@@ -1,0 +1,67 @@
+// Textbook values for the §7 statistics.
+#include <catch2/catch.hpp>
+
+#include <ece/stats/fisher.hpp>
+#include <ece/stats/logistic.hpp>
+#include <ece/stats/spearman.hpp>
+#include <ece/stats/wilson.hpp>
+
+TEST_CASE("spearman matches the IQ / TV-hours example", "[stats]") {
+  // Classic example (10 people, IQ vs hours of TV per week): rho = -29/165.
+  std::vector<double> iq{106, 86, 100, 101, 99, 103, 97, 113, 112, 110};
+  std::vector<double> tv{7, 0, 27, 50, 28, 29, 20, 12, 6, 17};
+  CHECK(ece::stats::spearman(iq, tv) == Approx(-29.0 / 165.0).epsilon(1e-12));
+}
+
+TEST_CASE("spearman averages tied ranks", "[stats]") {
+  auto r = ece::stats::average_ranks({10, 20, 20, 30});
+  CHECK(r == std::vector<double>{1, 2.5, 2.5, 4});
+  CHECK(ece::stats::spearman({1, 2, 3, 4}, {1, 3, 3, 9}) == Approx(0.9486832981).epsilon(1e-9));
+  CHECK(ece::stats::spearman({1, 2, 3}, {3, 2, 1}) == Approx(-1.0));
+  CHECK_THROWS_AS(ece::stats::spearman({1, 2}, {1}), std::invalid_argument);
+}
+
+TEST_CASE("logistic regression reproduces the Challenger O-ring fit", "[stats]") {
+  // 23 pre-Challenger flights: launch temperature (F) and whether any O-ring was damaged.
+  // The textbook maximum-likelihood fit is logit p = 15.0429 - 0.2322 T.
+  std::vector<double> t{53, 57, 58, 63, 66, 67, 67, 67, 68, 69, 70, 70,
+                        70, 70, 72, 73, 75, 75, 76, 76, 78, 79, 81};
+  std::vector<double> y{1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0};
+  auto f = ece::stats::fit_logistic(t, y);
+  CHECK(f.converged);
+  CHECK_FALSE(f.separated);
+  CHECK(f.intercept == Approx(15.0429).margin(5e-4));
+  CHECK(f.slope == Approx(-0.2322).margin(5e-5));
+  CHECK(f.se_slope == Approx(0.1082).margin(5e-4));
+  CHECK(f.predict(31) > 0.99);
+}
+
+TEST_CASE("logistic regression flags separable data", "[stats]") {
+  auto f = ece::stats::fit_logistic({1, 2, 3, 4}, {0, 0, 1, 1});
+  CHECK(f.separated);
+  CHECK(ece::stats::fit_logistic({1, 2, 3}, {0, 0, 0}).separated);
+  CHECK_THROWS_AS(ece::stats::fit_logistic({1, 2}, {0, 2}), std::invalid_argument);
+}
+
+TEST_CASE("Fisher's exact test: lady tasting tea", "[stats]") {
+  // Fisher's own example: 8 cups, 4 milk-first; all 4 right p = 1/70, 3 of 4 right p = 17/70.
+  CHECK(ece::stats::fisher_exact_greater(4, 0, 0, 4) == Approx(1.0 / 70));
+  CHECK(ece::stats::fisher_exact_greater(3, 1, 1, 3) == Approx(17.0 / 70));
+  CHECK(ece::stats::fisher_exact_less(3, 1, 1, 3) == Approx(69.0 / 70));
+  CHECK(ece::stats::fisher_exact_greater(0, 5, 5, 0) == Approx(1.0));
+  CHECK_THROWS_AS(ece::stats::fisher_exact_greater(-1, 1, 1, 1), std::invalid_argument);
+}
+
+TEST_CASE("Wilson interval matches Newcombe (1998)", "[stats]") {
+  // Newcombe, Stat. Med. 17:857, method 3 examples.
+  auto a = ece::stats::wilson_interval(81, 263);
+  CHECK(a.low == Approx(0.2553).margin(1e-4));
+  CHECK(a.high == Approx(0.3662).margin(1e-4));
+  auto b = ece::stats::wilson_interval(15, 148);
+  CHECK(b.low == Approx(0.0624).margin(1e-4));
+  CHECK(b.high == Approx(0.1605).margin(1e-4));
+  auto c = ece::stats::wilson_interval(0, 10);
+  CHECK(c.low == 0.0);
+  CHECK(c.high == Approx(0.2775).margin(1e-4));
+  CHECK_THROWS_AS(ece::stats::wilson_interval(3, 2), std::invalid_argument);
+}
