@@ -1,0 +1,115 @@
+// `ece execute PROBLEM plan.json --trials M --seed S [--json] [--open-loop]`
+// The execution check: runs the plan M times under fresh noise draws (and fresh starts from
+// N(q0, σ_init)), reports the success rate and its Wilson 95 % interval.
+// The noise model is the problem file's, replaced by the plan's "execution_model" (written by
+// `ece plan`), replaced by --noise / --sigma-motion / --sigma-init. Exit codes: 0 done, 2 invalid
+// input.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "ece/io/problem_io.hpp"
+#include "ece/planning/execute.hpp"
+#include "ece/planning/execute_policy.hpp"
+
+namespace {
+
+struct ExecuteCliOptions {
+  std::string problem, plan, noise;
+  int trials = 1000;
+  std::uint64_t seed = 1;
+  double sigma_motion = -1, sigma_init = -1;
+  bool json = false, open_loop = false;
+};
+
+nlohmann::ordered_json readPlan(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::invalid_argument(path + ": cannot open plan file");
+  try {
+    return nlohmann::ordered_json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path + ": malformed plan JSON: " + e.what());
+  }
+}
+
+void runExecute(const ExecuteCliOptions& o) {
+  if (o.trials <= 0)
+    throw std::invalid_argument("--trials: expected a positive number, got " +
+                                std::to_string(o.trials));
+  ece::scene::Problem p = ece::io::loadProblem(o.problem);
+  const auto plan = readPlan(o.plan);
+  ece::planning::ExecutionReport r;
+  try {
+    ece::planning::applyExecutionModel(plan, p);
+    if (o.sigma_motion >= 0) p.sigma_motion.setConstant(o.sigma_motion);
+    if (o.sigma_init >= 0) p.start.sigma_init.setConstant(o.sigma_init);
+    if (o.noise == "paper") p.noise = ece::scene::NoiseKind::Paper;
+    if (o.noise == "gain_error") p.noise = ece::scene::NoiseKind::GainError;
+    ece::planning::ExecuteOptions eo;
+    eo.trials = o.trials;
+    eo.seed = o.seed;
+    eo.check_observations = !o.open_loop;
+    if (ece::planning::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
+      if (o.open_loop) throw std::invalid_argument("--open-loop: only for action sequences");
+      ece::planning::checkPlanMatches(p, plan);
+      r = ece::planning::executePolicyJson(p, plan, eo);
+    } else {
+      r = ece::planning::executePlan(p, plan, eo);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(o.plan + ": " + e.what());
+  }
+  const auto model = ece::planning::executionModelJson(p);
+  const std::string planner = plan.value("planner", std::string("unknown"));
+  const std::string size =
+      ece::planning::isPolicyPlan(plan)
+          ? std::to_string(plan["policy"].value("nodes", nlohmann::ordered_json::array()).size()) +
+                " policy nodes"
+          : std::to_string(plan["steps"].size()) + " steps";
+  if (o.json) {
+    nlohmann::ordered_json doc;
+    doc["schema_version"] = 1;
+    doc["problem"] = p.name;
+    doc["plan"] = o.plan;
+    doc["planner"] = planner;
+    doc["plan_size"] = size;
+    if (plan.contains("p_pi")) doc["p_pi"] = plan["p_pi"];
+    doc["execution_model"] = model;
+    doc["result"] = r.toJson();
+    std::cout << doc.dump(2) << "\n";
+    return;
+  }
+  std::cout << "problem       " << p.name << "\nplan          " << o.plan << " (" << planner << ", "
+            << size << ")\nnoise         " << model.dump() << "\ntrials        " << r.trials
+            << "\nseed          " << r.seed << "\nobservations  "
+            << (r.check_observations ? "checked" : "ignored (open loop)") << "\nsuccesses     "
+            << r.successes << "\nsuccess rate  " << r.rate() << "\nwilson 95%    ["
+            << r.interval.low << ", " << r.interval.high << "]"
+            << "\noutcomes      " << nlohmann::ordered_json(r.outcomes).dump() << "\n";
+}
+
+const ece::cli::Register reg{
+    "execute", [](CLI::App& app) {
+      auto o = std::make_shared<ExecuteCliOptions>();
+      auto* sub = app.add_subcommand(
+          "execute", "Run a plan M times under fresh noise; success rate with Wilson 95% CI");
+      sub->add_option("problem", o->problem, "Problem JSON file")->required();
+      sub->add_option("plan", o->plan, "Plan JSON file (from ece plan -o)")->required();
+      sub->add_option("--trials", o->trials, "Number of trials M (default 1000)");
+      sub->add_option("--seed", o->seed, "Seed of the trials' noise streams (default 1)");
+      sub->add_flag("--json", o->json, "Print the result as JSON on stdout");
+      sub->add_flag("--open-loop", o->open_loop,
+                    "Ignore observations: run every action in order, judge by the goal only");
+      sub->add_option("--noise", o->noise, "Override the noise model")
+          ->check(CLI::IsMember({"paper", "gain_error"}));
+      sub->add_option("--sigma-motion", o->sigma_motion, "Override sigma_motion (all joints)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--sigma-init", o->sigma_init, "Override sigma_init (all joints)")
+          ->check(CLI::NonNegativeNumber);
+      // Errors propagate as std::invalid_argument: main prints them and exits 2 (a
+      // CLI::RuntimeError's message would not be printed).
+      sub->callback([o] { runExecute(*o); });
+    }};
+
+}  // namespace

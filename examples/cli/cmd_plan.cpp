@@ -1,0 +1,156 @@
+// `ece plan PROBLEM --planner cerrt --seed S --time-limit T -o plan.json [--tree tree.json]
+//  [--svg tree.svg] [--plan-svg plan.svg]`
+// Plans with CERRT (or the uncertainty-unaware "rrt" baseline) and writes the plan as JSON; the
+// plan records the noise model it is to be executed under (`ece execute`).
+// Exit codes: 0 solved, 3 no exact solution (timeout), 2 invalid input, start or goal.
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "command.hpp"
+#include "ece/io/problem_io.hpp"
+#include "ece/planning/execute.hpp"
+#include "ece/planning/solve_problem.hpp"
+#include "ece/viz/draw_policy.hpp"
+#include "ece/viz/draw_tree.hpp"
+
+namespace {
+
+struct PlanOptions {
+  std::string problem, planner = "cerrt", output, tree, noise, space = "tool", svg, plan_svg;
+  std::uint64_t seed = 0;
+  double time_limit = -1, sigma_motion = -1, sigma_init = -1, gamma = -1;
+  std::int64_t max_iterations = -1;
+  int particles = -1;
+  bool json = false, verbose = false;
+};
+
+/// Apply the command-line overrides to the loaded problem.
+void applyOverrides(const PlanOptions& o, ece::scene::Problem& p) {
+  if (o.sigma_motion >= 0) p.sigma_motion.setConstant(o.sigma_motion);
+  if (o.sigma_init >= 0) p.start.sigma_init.setConstant(o.sigma_init);
+  if (o.gamma >= 0) p.params.gamma = o.gamma;
+  if (o.particles > 0) p.params.particles = o.particles;
+  if (o.noise == "paper") p.noise = ece::scene::NoiseKind::Paper;
+  if (o.noise == "gain_error") p.noise = ece::scene::NoiseKind::GainError;
+}
+
+void writeJson(const std::string& path, const nlohmann::ordered_json& j) {
+  std::ofstream f(path);
+  if (!f) throw CLI::RuntimeError("cannot write " + path, 2);
+  f << j.dump(2) << "\n";
+}
+
+/// The tree (with particle clouds and the solution) and/or the plan alone, as SVG.
+void writeSvgs(const PlanOptions& o, const ece::scene::Problem& p,
+               const nlohmann::ordered_json& tree) {
+  ece::io::visitRobot(p.robot, [&](const auto& robot) {
+    const auto verts = ece::viz::treeDrawingFromJson(robot, tree);
+    auto write = [&](const std::string& path, bool plan_only) {
+      if (path.empty()) return;
+      ece::viz::TreeDrawingStyle st;
+      st.plan_only = plan_only;
+      std::ofstream f(path);
+      if (!f) throw CLI::RuntimeError("cannot write " + path, 2);
+      f << ece::viz::drawTree(robot, p, verts, st);
+    };
+    write(o.svg, false);
+    write(o.plan_svg, true);
+  });
+}
+
+void runPlan(const PlanOptions& o, bool seed_given) {
+  ece::scene::Problem p;
+  try {
+    p = ece::io::loadProblem(o.problem);
+    applyOverrides(o, p);
+  } catch (const std::exception& e) {
+    throw CLI::RuntimeError(e.what(), 2);
+  }
+  ece::planning::SolveOptions so;
+  so.planner = o.planner;
+  if (seed_given) so.seed = o.seed;
+  if (o.time_limit >= 0) so.time_limit = o.time_limit;
+  if (o.max_iterations >= 0) so.max_iterations = o.max_iterations;
+  so.verbose = o.verbose;
+  so.want_tree = !o.tree.empty() || !o.svg.empty() || !o.plan_svg.empty();
+  so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
+                                            : ece::belief::UncertaintySpace::Tool;
+  ece::planning::SolveResult r;
+  try {
+    r = ece::planning::solveProblem(p, so);
+  } catch (const std::exception& e) {
+    throw CLI::RuntimeError(e.what(), 2);
+  }
+  r.plan["execution_model"] = ece::planning::executionModelJson(p);
+  if (!o.output.empty()) writeJson(o.output, r.plan);
+  if (r.plan.contains("policy") && !o.svg.empty()) {  // contingent: the policy graph
+    std::ofstream f(o.svg);
+    if (!f) throw CLI::RuntimeError("cannot write " + o.svg, 2);
+    f << ece::viz::drawPolicy(r.plan);
+  } else if (!o.svg.empty() || !o.plan_svg.empty()) {
+    writeSvgs(o, p, r.tree);
+  }
+  if (!o.tree.empty()) writeJson(o.tree, r.tree);
+  const auto status = std::string(ece::planning::statusName(r.status));
+  if (o.json) {
+    nlohmann::ordered_json doc;
+    doc["schema_version"] = 1;
+    doc["problem"] = p.name;
+    doc["planner"] = o.planner;
+    doc["seed"] = r.seed;
+    doc["status"] = status;
+    doc["time"] = r.time;
+    doc["iterations"] = r.iterations;
+    doc["tree_size"] = r.tree_size;
+    doc["plan"] = r.plan;
+    std::cout << doc.dump(2) << "\n";
+  } else {
+    std::cout << "problem     " << p.name << "\nplanner     " << o.planner << "\nseed        "
+              << r.seed << "\nstatus      " << status << "\ntime        " << r.time
+              << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
+              << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi
+              << "\n";
+  }
+  using S = ece::planning::PlannerStatus;
+  if (r.status == S::EXACT_SOLUTION) return;
+  if (r.status == S::INVALID_START || r.status == S::INVALID_GOAL)
+    throw CLI::RuntimeError(p.file + ": " + status, 2);
+  throw CLI::RuntimeError(p.file + ": no exact solution (" + status + ")", 3);
+}
+
+const ece::cli::Register reg{
+    "plan", [](CLI::App& app) {
+      auto o = std::make_shared<PlanOptions>();
+      auto* sub =
+          app.add_subcommand("plan", "Plan with CERRT under motion uncertainty and write the plan");
+      sub->add_option("problem", o->problem, "Problem JSON file")->required();
+      sub->add_option("--planner", o->planner,
+                      "Planner: cerrt, concerrt (contingent policy; --svg draws it), "
+                      "concerrt_strict (no part dropped), or rrt (N=1, sigma=0, gamma=0)")
+          ->check(CLI::IsMember({"cerrt", "concerrt", "concerrt_strict", "rrt"}));
+      auto* seed = sub->add_option("--seed", o->seed, "Random seed (default: the problem's)");
+      sub->add_option("--time-limit", o->time_limit, "Seconds (default: the problem's)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--max-iterations", o->max_iterations, "Iteration limit")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("-o,--output", o->output, "Plan JSON file to write");
+      sub->add_option("--tree", o->tree, "Write the whole tree as JSON to this file");
+      sub->add_option("--svg", o->svg, "Draw the tree, particle clouds and the plan (SVG)");
+      sub->add_option("--plan-svg", o->plan_svg, "Draw the plan alone with its particles (SVG)");
+      sub->add_flag("--json", o->json, "Print a result document (JSON) on stdout");
+      sub->add_flag("-v,--verbose", o->verbose, "Progress on stderr");
+      sub->add_option("--noise", o->noise, "Override the noise model")
+          ->check(CLI::IsMember({"paper", "gain_error"}));
+      sub->add_option("--sigma-motion", o->sigma_motion, "Override sigma_motion (all joints)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--sigma-init", o->sigma_init, "Override sigma_init (all joints)")
+          ->check(CLI::NonNegativeNumber);
+      sub->add_option("--gamma", o->gamma, "Override gamma")->check(CLI::Range(0.0, 1.0));
+      sub->add_option("--particles", o->particles, "Override N")->check(CLI::PositiveNumber);
+      sub->add_option("--uncertainty-space", o->space, "d_Sigma in tool (default) or joint space")
+          ->check(CLI::IsMember({"tool", "joint"}));
+      sub->callback([o, seed] { runPlan(*o, seed->count() > 0); });
+    }};
+
+}  // namespace

@@ -1,0 +1,89 @@
+// ece/planning/expand_cet.hpp — CET's expansion (paper §6.3): CERRT with random configurations
+// restricted to those whose tool lies in the sphere sequence S.
+//
+// Usage:
+//   ece::planning::Cet<T> planner(robot, scene, sensor, noise, problem, settings);
+//   planner.solve(ptc);
+//   // or on its own:
+//   ece::planning::CetExpand<T> e(ctx, problem, settings);
+//   auto q = e.sampleConfiguration(rng);   // goal with prob. goal_bias, else tool ∈ S
+//
+// Sampling (RANDOM_CONFIG, Alg. 1 line 4, restricted): the planar gripper's tool is (q0, q1) plus
+// a fixed offset, so a point drawn uniformly in ∪ S maps to q exactly. Other robots draw uniform
+// configurations and keep the first whose tool is in S (at most `kRejectionAttempts`); when none
+// is, the last draw is pulled by Jacobian steps (steerTool) toward a uniform point of ∪ S, which
+// keeps the draw's null-space randomness without inverse kinematics. Nearest neighbour and action
+// choice are CERRT's (RandomExpand). S is computed once per solve, inside the planning time.
+#pragma once
+
+#include <optional>
+#include <type_traits>
+
+#include "ece/planning/expand.hpp"
+#include "ece/planning/guidance.hpp"
+
+namespace ece::planning {
+
+template <class T>
+class CetExpand {
+ public:
+  using Configuration = typename T::Configuration;
+  using Robot = typename T::Robot;
+  static constexpr int kRejectionAttempts = 64;
+
+  CetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
+            const PlannerSettings& settings)
+      : random_(ctx, problem, settings),
+        guidance_(Guidance::build(ctx.robot(), ctx.scene(), problem)),
+        robot_(&ctx.robot()),
+        goal_(problem.goal),
+        goal_bias_(settings.goal_bias) {}
+
+  void added(const Tree<T>& tree, int v) { random_.added(tree, v); }
+
+  std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
+                                     belief::Rng& rng) {
+    const Configuration q_rand = sampleConfiguration(rng);
+    const int near = random_.nearestNeighbour(tree, q_rand);
+    if (near < 0) return std::nullopt;
+    return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};
+  }
+
+  /// RANDOM_CONFIG restricted to S: q_goal with probability goal_bias, else tool ∈ S.
+  Configuration sampleConfiguration(belief::Rng& rng) const {
+    if (!guidance_.solved()) return random_.sampleConfiguration(rng);
+    if (belief::uniform01(rng) < goal_bias_) return goal_;
+    if constexpr (std::is_same_v<Robot, robot::PlanarGripper>) {
+      const geometry::Vec3 p = guidance_.sampleInSequence(rng) - robot_->toolOffset();
+      return Configuration(p.x(), p.y())
+          .cwiseMax(robot_->lowerLimits())
+          .cwiseMin(robot_->upperLimits());
+    } else {
+      Configuration q;
+      for (int a = 0; a < kRejectionAttempts; ++a) {
+        q = uniformConfiguration(rng);
+        if (workspace::inSequence(guidance_.sequence(), robot_->toolPose(q).translation()))
+          return q;
+      }
+      return steerTool(*robot_, q, guidance_.sampleInSequence(rng), guidance_.planar(), 64, 0.1);
+    }
+  }
+
+  const Guidance& guidance() const { return guidance_; }
+
+ private:
+  Configuration uniformConfiguration(belief::Rng& rng) const {
+    const Configuration lo = robot_->lowerLimits(), hi = robot_->upperLimits();
+    Configuration q;
+    for (int i = 0; i < Robot::kDof; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * belief::uniform01(rng);
+    return q;
+  }
+
+  RandomExpand<T> random_;
+  Guidance guidance_;
+  const Robot* robot_;
+  Configuration goal_;
+  double goal_bias_;
+};
+
+}  // namespace ece::planning

@@ -1,0 +1,133 @@
+// ece/planning/partition.hpp — the Partition policy: validity and splitting of a new belief.
+//
+// Usage:
+//   std::vector<ece::planning::Cell<T>> cells;
+//   ece::planning::NoPartition<T>{}.split(sensor, b_new, epsilon, cells);   // 0 or 1 cell
+//   ece::planning::ContactPartition<T> cp;   // cp.settings.probability_floor = 0.1
+//   cp.split(sensor, b_new, epsilon, cells);   // one cell per observation; refill(cell, N, rng)
+//
+// CERRT is conformant (paper §4.2): b_new is kept only when valid (Eq. 1) and every particle
+// shares one observation. The contingent planners (paper Alg. 2, ConCERRT) instead partition
+// b_new by observation into several cells with probability |cell|/N; they plug in here with
+// kConformant = false and the planner adds every cell as a sibling child.
+#pragma once
+
+#include <algorithm>
+#include <concepts>
+#include <span>
+#include <vector>
+
+#include "ece/belief/random.hpp"
+#include "ece/planning/tree.hpp"
+#include "ece/sensing/sensor_model.hpp"
+
+namespace ece::planning {
+
+template <class T>
+struct Cell {
+  typename T::Belief belief;
+  typename T::Observation observation{};
+  double probability = 1.0;
+};
+
+template <class P, class T>
+concept PartitionPolicy = requires(const P& p, const typename T::Sensor& s, typename T::Belief& b,
+                                   double eps, std::vector<Cell<T>>& out) {
+  { P::kConformant } -> std::convertible_to<bool>;
+  p.split(s, b, eps, out);
+};
+
+/// Conformant validity, no partitioning (CERRT).
+template <class T>
+struct NoPartition {
+  static constexpr bool kConformant = true;
+
+  /// IS_VALID (Alg. 1 line 8): one cell when b ∈ B_valid with a common observation, else none.
+  void split(const typename T::Sensor& sensor, typename T::Belief& b, double eps,
+             std::vector<Cell<T>>& out) const {
+    out.clear();
+    using P = belief::Particle<typename T::Robot>;
+    const auto v = sensing::checkValidity<typename T::Sensor, P>(std::span<const P>(b.particles),
+                                                                 sensor, eps, true);
+    if (!v.valid) return;
+    Cell<T> c;
+    c.observation = v.observation;
+    c.probability = static_cast<double>(v.valid_count) / static_cast<double>(b.particles.size());
+    if (v.valid_count != static_cast<int>(b.particles.size())) b.pruneInvalid();
+    c.belief = std::move(b);
+    out.push_back(std::move(c));
+  }
+};
+
+/// Limits of contingent partitioning (notes §3.1; the original's K_contingency_limit and 10 %).
+struct PartitionSettings {
+  double probability_floor = 0.1;  ///< parts with a smaller share are dropped (mass lost to P(π))
+  int branching_limit = 5;         ///< K: Σ(#parts − 1) accumulated along a root → leaf path
+};
+
+/// Contingent validity (ConCERRT, paper §5.2): b_new is split by observation into parts.
+/// A part's probability is its share of b_new's particles, p(b_i | b_near, u) ≈ |Q(b_i)|/N;
+/// parts below the floor are dropped. Tactile observations are clustered by the exact set of
+/// touching patches, force observations by normals within 15° (`sensor.same`, greedy against
+/// each part's first particle). Parts keep their own particles; `refill` tops them up to N.
+template <class T>
+struct ContactPartition {
+  static constexpr bool kConformant = false;
+  PartitionSettings settings{};
+
+  /// IS_VALID + BELIEF_PARTITIONING (paper §5.2, after Alg. 1 line 8): Eq. 1 on the whole
+  /// belief, then one cell per observation class holding at least the floor.
+  void split(const typename T::Sensor& sensor, typename T::Belief& b, double eps,
+             std::vector<Cell<T>>& out) const {
+    out.clear();
+    const int n = static_cast<int>(b.particles.size());
+    int valid = 0;
+    for (const auto& p : b.particles) valid += p.valid ? 1 : 0;
+    const bool enough = eps <= 0.0 ? valid == n : valid > (1.0 - eps) * n;
+    if (valid == 0 || !enough) return;
+    for (auto& p : b.particles) {
+      if (!p.valid) continue;
+      const auto o = sensor.observe(p.contacts);
+      std::size_t c = 0;
+      while (c < out.size() && !sensor.same(out[c].observation, o)) ++c;
+      if (c == out.size()) {
+        out.emplace_back();
+        out.back().observation = o;
+      }
+      out[c].belief.particles.push_back(std::move(p));
+    }
+    for (auto& c : out)
+      c.probability = static_cast<double>(c.belief.particles.size()) / static_cast<double>(n);
+    // 1e-12: a share equal to the floor (2 of 20 at 10 %) is kept despite rounding.
+    std::erase_if(out, [&](const Cell<T>& c) {
+      return c.probability < settings.probability_floor - 1e-12;
+    });
+  }
+
+  /// Resample a part back to n particles, drawing with replacement from its own particles
+  /// (the original's resampleMissingParticles); copies diverge under the next action's noise.
+  static void refill(Cell<T>& c, int n, belief::Rng& rng) {
+    auto& ps = c.belief.particles;
+    const int m = static_cast<int>(ps.size());
+    if (m == 0) return;
+    ps.reserve(static_cast<std::size_t>(n));
+    while (static_cast<int>(ps.size()) < n)
+      ps.push_back(ps[static_cast<std::size_t>(belief::uniformIndex(rng, m))]);
+  }
+};
+
+/// ContactPartition that loses no mass: an extension that would drop a part below the floor is
+/// invalid as a whole (the notes' §3.1 "any branch under 10 % should stop the split"), so every
+/// solved path keeps all its particles and P(π) = 1 is reachable.
+template <class T>
+struct StrictContactPartition : ContactPartition<T> {
+  void split(const typename T::Sensor& sensor, typename T::Belief& b, double eps,
+             std::vector<Cell<T>>& out) const {
+    ContactPartition<T>::split(sensor, b, eps, out);
+    double mass = 0.0;
+    for (const auto& c : out) mass += c.probability;
+    if (mass < 1.0 - 1e-9 && eps <= 0.0) out.clear();
+  }
+};
+
+}  // namespace ece::planning

@@ -1,0 +1,155 @@
+// ece/planning/plan_io.hpp — plans and trees as JSON (nlohmann ordered_json).
+//
+// Usage:
+//   nlohmann::ordered_json plan = ece::planning::planJson(planner);     // actions root → goal
+//   nlohmann::ordered_json tree = ece::planning::treeJson(planner);     // every vertex and edge
+//   auto u = ece::planning::actionFromJson<R>(plan["steps"][0]);        // for `ece execute`
+//
+// A plan step is an action (type, nominal start `from`, commanded `target`, and for slides the
+// surface slid on), the event expected to end it, and the observation expected after it.
+// Doubles are written with round-trip precision, so the same seed gives the same bytes.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "ece/planning/status.hpp"
+#include "ece/planning/tree.hpp"
+
+namespace ece::planning {
+
+using Json = nlohmann::ordered_json;
+
+template <class V>
+Json vectorJson(const V& v) {
+  Json a = Json::array();
+  for (int i = 0; i < static_cast<int>(v.size()); ++i) a.push_back(v[i]);
+  return a;
+}
+
+template <class V>
+V vectorFromJson(const Json& j, const std::string& what) {
+  V v;
+  if (!j.is_array() || static_cast<int>(j.size()) != static_cast<int>(v.size()))
+    throw std::invalid_argument(what + ": expected " + std::to_string(v.size()) + " numbers");
+  for (int i = 0; i < static_cast<int>(v.size()); ++i) {
+    if (!j[static_cast<std::size_t>(i)].is_number())
+      throw std::invalid_argument(what + ": expected numbers");
+    v[i] = j[static_cast<std::size_t>(i)].template get<double>();
+  }
+  return v;
+}
+
+template <robot::Robot R>
+Json actionJson(const policy::Action<R>& u) {
+  Json j;
+  j["action"] = std::string(policy::actionName(u.type));
+  j["from"] = vectorJson(u.from);
+  j["target"] = vectorJson(u.target);
+  if (u.type == policy::ActionType::GuardedMove) {
+    const auto d = (u.target - u.from).normalized().eval();
+    j["direction"] = vectorJson(d);
+  }
+  if (u.isSlide()) {
+    j["slide"] = {{"body", u.slide_body},
+                  {"obstacle", u.slide_obstacle},
+                  {"surface", u.slide_surface},
+                  {"plane_normal", vectorJson(u.plane_normal)},
+                  {"plane_point", vectorJson(u.plane_point)},
+                  {"contact_local", vectorJson(u.contact_local)}};
+  }
+  return j;
+}
+
+template <robot::Robot R>
+policy::Action<R> actionFromJson(const Json& j, const std::string& where = "step") {
+  using Cfg = typename R::Configuration;
+  policy::Action<R> u;
+  if (!j.contains("action") || !j["action"].is_string() ||
+      !policy::parseActionType(j["action"].get<std::string>(), u.type))
+    throw std::invalid_argument(where +
+                                "/action: expected connect, guarded_move, slide or "
+                                "guarded_slide");
+  u.from = vectorFromJson<Cfg>(j.value("from", Json()), where + "/from");
+  u.target = vectorFromJson<Cfg>(j.value("target", Json()), where + "/target");
+  if (u.isSlide()) {
+    if (!j.contains("slide")) throw std::invalid_argument(where + "/slide: missing");
+    const Json& s = j["slide"];
+    u.slide_body = s.value("body", -1);
+    u.slide_obstacle = s.value("obstacle", -1);
+    u.slide_surface = s.value("surface", -1);
+    u.plane_normal = vectorFromJson<geometry::Vec3>(s.value("plane_normal", Json()),
+                                                    where + "/slide/plane_normal");
+    u.plane_point = vectorFromJson<geometry::Vec3>(s.value("plane_point", Json()),
+                                                   where + "/slide/plane_point");
+    u.contact_local = vectorFromJson<geometry::Vec3>(s.value("contact_local", Json()),
+                                                     where + "/slide/contact_local");
+  }
+  return u;
+}
+
+template <class T>
+Json beliefSummaryJson(const Vertex<T>& v) {
+  return {{"mean", vectorJson(v.belief.mean)},
+          {"tool_mean", vectorJson(v.belief.tool_mean)},
+          {"d_sigma_tool", v.belief.uncertainty(belief::UncertaintySpace::Tool)},
+          {"d_sigma_joint", v.belief.uncertainty(belief::UncertaintySpace::Joint)},
+          {"particles", v.belief.size()}};
+}
+
+/// The solution as a sequence of actions (empty "steps" when unsolved).
+template <class P>
+Json planJson(const P& planner) {
+  Json j;
+  j["schema_version"] = 1;
+  j["status"] = std::string(statusName(planner.status()));
+  j["seed"] = planner.problem().seed;
+  j["goal"] = {{"configuration", vectorJson(planner.problem().goal)},
+               {"tolerance", planner.problem().goal_tolerance}};
+  Json steps = Json::array();
+  const auto path = planner.solutionPath();
+  const auto& tree = planner.tree();
+  if (!path.empty()) j["start"] = beliefSummaryJson(tree[path.front()]);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const auto& v = tree[path[i]];
+    Json s = actionJson(v.action);
+    s["ends_with"] = std::string(policy::stopEventName(v.event));
+    s["expected_observation"] = planner.sensor().toJson(v.observation);
+    s["belief"] = beliefSummaryJson(v);
+    steps.push_back(std::move(s));
+  }
+  j["steps"] = std::move(steps);
+  return j;
+}
+
+/// Every vertex (belief summary and particles) and edge (parent, action).
+template <class P>
+Json treeJson(const P& planner) {
+  Json vs = Json::array();
+  const auto& tree = planner.tree();
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const auto& v = tree[static_cast<int>(i)];
+    Json j = beliefSummaryJson(v);
+    j["id"] = i;
+    j["parent"] = v.parent;
+    j["goal"] = v.is_goal;
+    j["covariance_trace"] = v.belief.covariance.trace();
+    j["observation"] = planner.sensor().toJson(v.observation);
+    if (v.parent >= 0) {
+      j["edge"] = actionJson(v.action);
+      j["edge"]["ends_with"] = std::string(policy::stopEventName(v.event));
+    }
+    Json ps = Json::array();
+    for (const auto& p : v.belief.particles) {
+      Json bodies = Json::array();
+      for (const auto& c : p.contacts) bodies.push_back(c.body);
+      ps.push_back({{"q", vectorJson(p.q)}, {"contact_bodies", bodies}, {"valid", p.valid}});
+    }
+    j["particle_list"] = std::move(ps);
+    vs.push_back(std::move(j));
+  }
+  return {{"schema_version", 1}, {"vertices", std::move(vs)}};
+}
+
+}  // namespace ece::planning

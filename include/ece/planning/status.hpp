@@ -1,0 +1,35 @@
+// ece/planning/status.hpp — planner outcome in OMPL's PlannerStatus vocabulary.
+//
+// Usage:
+//   if (status == ece::planning::PlannerStatus::EXACT_SOLUTION) ...;
+//   std::cout << ece::planning::statusName(status);   // "EXACT_SOLUTION"
+#pragma once
+
+#include <string_view>
+
+namespace ece::planning {
+
+/// Same order as ompl::base::PlannerStatus::StatusType, so logs can store the number.
+enum class PlannerStatus {
+  UNKNOWN,
+  INVALID_START,
+  INVALID_GOAL,
+  UNRECOGNIZED_GOAL_TYPE,
+  TIMEOUT,
+  APPROXIMATE_SOLUTION,
+  EXACT_SOLUTION,
+  CRASH,
+  ABORT,
+  INFEASIBLE
+};
+
+inline std::string_view statusName(PlannerStatus s) {
+  constexpr std::string_view names[] = {"UNKNOWN",        "INVALID_START",
+                                        "INVALID_GOAL",   "UNRECOGNIZED_GOAL_TYPE",
+                                        "TIMEOUT",        "APPROXIMATE_SOLUTION",
+                                        "EXACT_SOLUTION", "CRASH",
+                                        "ABORT",          "INFEASIBLE"};
+  return names[static_cast<int>(s)];
+}
+
+}  // namespace ece::planning

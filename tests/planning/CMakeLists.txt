@@ -1,0 +1,6 @@
+ece_add_test(planning_components test_components.cpp)
+ece_add_test(planning_cerrt test_cerrt.cpp)
+ece_add_test(planning_guided test_guided.cpp)
+ece_add_test(planning_variants test_variants.cpp)
+ece_add_test(planning_execute test_execute.cpp)
+ece_add_test(planning_concerrt test_concerrt.cpp)

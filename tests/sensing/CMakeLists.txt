@@ -1,0 +1,2 @@
+ece_add_test(sensing test_sensors.cpp)
+ece_add_test(sensing_admit test_admit.cpp)
