@@ -41,6 +41,7 @@ void runExecute(const ExecuteCliOptions& o) {
   const auto plan = readPlan(o.plan);
   ece::planning::ExecutionReport r;
   try {
+    ece::planning::checkPlanMatches(p, plan);  // robot and problem first, then the model
     ece::planning::applyExecutionModel(plan, p);
     if (o.sigma_motion >= 0) p.sigma_motion.setConstant(o.sigma_motion);
     if (o.sigma_init >= 0) p.start.sigma_init.setConstant(o.sigma_init);
@@ -52,7 +53,6 @@ void runExecute(const ExecuteCliOptions& o) {
     eo.check_observations = !o.open_loop;
     if (ece::planning::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
       if (o.open_loop) throw std::invalid_argument("--open-loop: only for action sequences");
-      ece::planning::checkPlanMatches(p, plan);
       r = ece::planning::executePolicyJson(p, plan, eo);
     } else {
       r = ece::planning::executePlan(p, plan, eo);
@@ -107,8 +107,7 @@ const ece::cli::Register reg{
           ->check(CLI::NonNegativeNumber);
       sub->add_option("--sigma-init", o->sigma_init, "Override sigma_init (all joints)")
           ->check(CLI::NonNegativeNumber);
-      // Errors propagate as std::invalid_argument: main prints them and exits 2 (a
-      // CLI::RuntimeError's message would not be printed).
+      // Errors propagate as std::invalid_argument: main prints them and exits 2.
       sub->callback([o] { runExecute(*o); });
     }};
 
