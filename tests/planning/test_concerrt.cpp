@@ -13,8 +13,12 @@ namespace ep = ece::planning;
 
 namespace {
 
+// The paper table's σ_motion 0.2 (the bundled file uses the original's 0.1): contingencies
+// matter more there, and these expectations were established at it.
 ece::scene::Problem gripper() {
-  return ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
+  auto p = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
+  p.sigma_motion.setConstant(0.2);
+  return p;
 }
 
 // Not timed: bounded by iterations, so the result is the same on any machine.
