@@ -26,9 +26,12 @@ std::string vec(const Eigen::VectorXd& v) {
 
 const char* sensorName(ece::scene::SensorKind k) {
   switch (k) {
-    case ece::scene::SensorKind::Tactile: return "tactile";
-    case ece::scene::SensorKind::Force: return "force";
-    case ece::scene::SensorKind::Oracle: return "oracle";
+    case ece::scene::SensorKind::Tactile:
+      return "tactile";
+    case ece::scene::SensorKind::Force:
+      return "force";
+    case ece::scene::SensorKind::Oracle:
+      return "oracle";
   }
   return "?";
 }
@@ -40,7 +43,8 @@ void runCheck(const CheckOptions& opt) {
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     using R = std::decay_t<decltype(robot)>;
     const auto q0 = ece::io::toConfiguration<R>(p.start.mean, p.file + ": /start/mean");
-    const auto qg = ece::io::toConfiguration<R>(p.goal.configuration, p.file + ": /goal/configuration");
+    const auto qg =
+        ece::io::toConfiguration<R>(p.goal.configuration, p.file + ": /goal/configuration");
     const auto start = ece::cli::describeConfiguration(robot, p.scene, q0);
     const auto goal = ece::cli::describeConfiguration(robot, p.scene, qg);
     ok = start.valid && goal.valid;
@@ -52,9 +56,12 @@ void runCheck(const CheckOptions& opt) {
     const Eigen::Vector3d tg = robot.toolPose(qg).translation();
     doc["problem"] = p.name;
     doc["file"] = p.file;
-    doc["robot"] = {{"type", p.robot.type}, {"dof", R::kDof}, {"bodies", robot.bodies().size()},
+    doc["robot"] = {{"type", p.robot.type},
+                    {"dof", R::kDof},
+                    {"bodies", robot.bodies().size()},
                     {"sensors", sensors}};
-    doc["scene"] = {{"name", p.scene.name()}, {"obstacles", p.scene.obstacles().size()},
+    doc["scene"] = {{"name", p.scene.name()},
+                    {"obstacles", p.scene.obstacles().size()},
                     {"surfaces", p.scene.surfaces().size()}};
     doc["start"] = {{"valid", start.valid}, {"state", start.summary}};
     doc["goal"] = {{"valid", goal.valid}, {"state", goal.summary}};
@@ -70,8 +77,8 @@ void runCheck(const CheckOptions& opt) {
               << vec(p.start.sigma_init) << ": " << (start.valid ? "valid, " : "INVALID, ")
               << start.summary << "\n"
               << "goal     q " << vec(p.goal.configuration) << ", tool " << vec(tg)
-              << ", tolerance " << p.goal.tolerance << ": " << (goal.valid ? "valid, " : "INVALID, ")
-              << goal.summary << "\n"
+              << ", tolerance " << p.goal.tolerance << ": "
+              << (goal.valid ? "valid, " : "INVALID, ") << goal.summary << "\n"
               << "noise    sigma_motion " << vec(p.sigma_motion) << ", sensor "
               << sensorName(p.sensor) << "\n"
               << "planner  N " << p.params.particles << ", step " << p.params.step << ", gamma "
@@ -83,20 +90,23 @@ void runCheck(const CheckOptions& opt) {
   if (!ok) throw CLI::RuntimeError(p.file + ": start or goal is not a valid configuration", 2);
 }
 
-const ece::cli::Register reg{"check", [](CLI::App& app) {
-  auto opt = std::make_shared<CheckOptions>();
-  auto* sub = app.add_subcommand("check", "Print a problem's summary (dof, shapes, start and goal validity) or its errors");
-  sub->add_option("problem", opt->problem, "Problem JSON file")->required();
-  sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
-  sub->callback([opt] {
-    try {
-      runCheck(*opt);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw CLI::RuntimeError(e.what(), 2);
-    }
-  });
-}};
+const ece::cli::Register reg{
+    "check", [](CLI::App& app) {
+      auto opt = std::make_shared<CheckOptions>();
+      auto* sub = app.add_subcommand(
+          "check",
+          "Print a problem's summary (dof, shapes, start and goal validity) or its errors");
+      sub->add_option("problem", opt->problem, "Problem JSON file")->required();
+      sub->add_flag("--json", opt->json, "Print the summary as JSON on stdout");
+      sub->callback([opt] {
+        try {
+          runCheck(*opt);
+        } catch (const CLI::Error&) {
+          throw;
+        } catch (const std::exception& e) {
+          throw CLI::RuntimeError(e.what(), 2);
+        }
+      });
+    }};
 
 }  // namespace

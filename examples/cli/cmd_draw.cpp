@@ -31,21 +31,24 @@ void runDraw(const DrawOptions& opt) {
   std::cerr << "wrote " << opt.output << "\n";
 }
 
-const ece::cli::Register reg{"draw", [](CLI::App& app) {
-  auto opt = std::make_shared<DrawOptions>();
-  auto* sub = app.add_subcommand("draw", "Draw a problem's scene with the robot at start and goal as SVG");
-  sub->add_option("problem", opt->problem, "Problem JSON file")->required();
-  sub->add_option("-o,--output", opt->output, "SVG file to write")->required();
-  sub->add_option("--width", opt->width, "Width of one view in pixels")->check(CLI::Range(100.0, 10000.0));
-  sub->callback([opt] {
-    try {
-      runDraw(*opt);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw CLI::RuntimeError(e.what(), 2);
-    }
-  });
-}};
+const ece::cli::Register reg{
+    "draw", [](CLI::App& app) {
+      auto opt = std::make_shared<DrawOptions>();
+      auto* sub = app.add_subcommand(
+          "draw", "Draw a problem's scene with the robot at start and goal as SVG");
+      sub->add_option("problem", opt->problem, "Problem JSON file")->required();
+      sub->add_option("-o,--output", opt->output, "SVG file to write")->required();
+      sub->add_option("--width", opt->width, "Width of one view in pixels")
+          ->check(CLI::Range(100.0, 10000.0));
+      sub->callback([opt] {
+        try {
+          runDraw(*opt);
+        } catch (const CLI::Error&) {
+          throw;
+        } catch (const std::exception& e) {
+          throw CLI::RuntimeError(e.what(), 2);
+        }
+      });
+    }};
 
 }  // namespace

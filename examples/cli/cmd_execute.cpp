@@ -12,14 +12,15 @@
 #include "ece/io/problem_io.hpp"
 #include "ece/planning/execute.hpp"
 #include "ece/planning/execute_policy.hpp"
+#include "noise_overrides.hpp"
 
 namespace {
 
 struct ExecuteCliOptions {
-  std::string problem, plan, noise;
+  std::string problem, plan;
   int trials = 1000;
   std::uint64_t seed = 1;
-  double sigma_motion = -1, sigma_init = -1;
+  ece::cli::NoiseOverrides model;
   bool json = false, open_loop = false;
 };
 
@@ -43,10 +44,7 @@ void runExecute(const ExecuteCliOptions& o) {
   try {
     ece::planning::checkPlanMatches(p, plan);  // robot and problem first, then the model
     ece::planning::applyExecutionModel(plan, p);
-    if (o.sigma_motion >= 0) p.sigma_motion.setConstant(o.sigma_motion);
-    if (o.sigma_init >= 0) p.start.sigma_init.setConstant(o.sigma_init);
-    if (o.noise == "paper") p.noise = ece::scene::NoiseKind::Paper;
-    if (o.noise == "gain_error") p.noise = ece::scene::NoiseKind::GainError;
+    o.model.applyTo(p);
     ece::planning::ExecuteOptions eo;
     eo.trials = o.trials;
     eo.seed = o.seed;
@@ -101,12 +99,7 @@ const ece::cli::Register reg{
       sub->add_flag("--json", o->json, "Print the result as JSON on stdout");
       sub->add_flag("--open-loop", o->open_loop,
                     "Ignore observations: run every action in order, judge by the goal only");
-      sub->add_option("--noise", o->noise, "Override the noise model")
-          ->check(CLI::IsMember({"paper", "gain_error"}));
-      sub->add_option("--sigma-motion", o->sigma_motion, "Override sigma_motion (all joints)")
-          ->check(CLI::NonNegativeNumber);
-      sub->add_option("--sigma-init", o->sigma_init, "Override sigma_init (all joints)")
-          ->check(CLI::NonNegativeNumber);
+      o->model.addTo(sub);
       // Errors propagate as std::invalid_argument: main prints them and exits 2.
       sub->callback([o] { runExecute(*o); });
     }};

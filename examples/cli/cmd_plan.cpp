@@ -1,7 +1,8 @@
 // `ece plan PROBLEM --planner cerrt --seed S --time-limit T -o plan.json [--tree tree.json]
 //  [--svg tree.svg] [--plan-svg plan.svg]`
-// Plans with CERRT (or the uncertainty-unaware "rrt" baseline) and writes the plan as JSON; the
-// plan records the noise model it is to be executed under (`ece execute`).
+// Plans with one of the named planners (conformant CERRT/CET/CEET, contingent ConCERRT/ConCET/
+// ConCEET, or the uncertainty-unaware "rrt" baseline) and writes the plan or policy as JSON; it
+// records the noise model it is to be executed under (`ece execute`).
 // Exit codes: 0 solved, 3 no exact solution (timeout), 2 invalid input, start or goal.
 #include <fstream>
 #include <iostream>
@@ -13,13 +14,15 @@
 #include "ece/planning/solve_problem.hpp"
 #include "ece/viz/draw_policy.hpp"
 #include "ece/viz/draw_tree.hpp"
+#include "noise_overrides.hpp"
 
 namespace {
 
 struct PlanOptions {
-  std::string problem, planner = "cerrt", output, tree, noise, space = "tool", svg, plan_svg;
+  std::string problem, planner = "cerrt", output, tree, space = "tool", svg, plan_svg;
   std::uint64_t seed = 0;
-  double time_limit = -1, sigma_motion = -1, sigma_init = -1, gamma = -1;
+  double time_limit = -1, gamma = -1;
+  ece::cli::NoiseOverrides model;
   std::int64_t max_iterations = -1;
   int particles = -1;
   bool json = false, verbose = false;
@@ -27,12 +30,9 @@ struct PlanOptions {
 
 /// Apply the command-line overrides to the loaded problem.
 void applyOverrides(const PlanOptions& o, ece::scene::Problem& p) {
-  if (o.sigma_motion >= 0) p.sigma_motion.setConstant(o.sigma_motion);
-  if (o.sigma_init >= 0) p.start.sigma_init.setConstant(o.sigma_init);
+  o.model.applyTo(p);
   if (o.gamma >= 0) p.params.gamma = o.gamma;
   if (o.particles > 0) p.params.particles = o.particles;
-  if (o.noise == "paper") p.noise = ece::scene::NoiseKind::Paper;
-  if (o.noise == "gain_error") p.noise = ece::scene::NoiseKind::GainError;
 }
 
 void writeJson(const std::string& path, const nlohmann::ordered_json& j) {
@@ -67,6 +67,8 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   } catch (const std::exception& e) {
     throw CLI::RuntimeError(e.what(), 2);
   }
+  if (o.time_limit == 0.0)  // a zero budget can only time out: say so instead of planning
+    throw CLI::RuntimeError("--time-limit: expected a positive number of seconds, got 0", 2);
   ece::planning::SolveOptions so;
   so.planner = o.planner;
   if (seed_given) so.seed = o.seed;
@@ -109,8 +111,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     std::cout << "problem     " << p.name << "\nplanner     " << o.planner << "\nseed        "
               << r.seed << "\nstatus      " << status << "\ntime        " << r.time
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
-              << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi
-              << "\n";
+              << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
   }
   using S = ece::planning::PlannerStatus;
   if (r.status == S::EXACT_SOLUTION) return;
@@ -123,12 +124,13 @@ const ece::cli::Register reg{
     "plan", [](CLI::App& app) {
       auto o = std::make_shared<PlanOptions>();
       auto* sub =
-          app.add_subcommand("plan", "Plan with CERRT under motion uncertainty and write the plan");
+          app.add_subcommand("plan", "Plan under motion uncertainty and write the plan or policy");
       sub->add_option("problem", o->problem, "Problem JSON file")->required();
       sub->add_option("--planner", o->planner,
-                      "Planner: cerrt, concerrt (contingent policy; --svg draws it), "
-                      "concerrt_strict (no part dropped), or rrt (N=1, sigma=0, gamma=0)")
-          ->check(CLI::IsMember({"cerrt", "concerrt", "concerrt_strict", "rrt"}));
+                      "Planner: cerrt, cet, ceet (conformant; paper 4, 6), concerrt, concet, "
+                      "conceet (contingent policy; --svg draws it), concerrt_strict (no part "
+                      "dropped), or rrt (N=1, sigma=0, gamma=0)")
+          ->check(CLI::IsMember(ece::planning::plannerNames()));
       auto* seed = sub->add_option("--seed", o->seed, "Random seed (default: the problem's)");
       sub->add_option("--time-limit", o->time_limit, "Seconds (default: the problem's)")
           ->check(CLI::NonNegativeNumber);
@@ -140,12 +142,7 @@ const ece::cli::Register reg{
       sub->add_option("--plan-svg", o->plan_svg, "Draw the plan alone with its particles (SVG)");
       sub->add_flag("--json", o->json, "Print a result document (JSON) on stdout");
       sub->add_flag("-v,--verbose", o->verbose, "Progress on stderr");
-      sub->add_option("--noise", o->noise, "Override the noise model")
-          ->check(CLI::IsMember({"paper", "gain_error"}));
-      sub->add_option("--sigma-motion", o->sigma_motion, "Override sigma_motion (all joints)")
-          ->check(CLI::NonNegativeNumber);
-      sub->add_option("--sigma-init", o->sigma_init, "Override sigma_init (all joints)")
-          ->check(CLI::NonNegativeNumber);
+      o->model.addTo(sub);
       sub->add_option("--gamma", o->gamma, "Override gamma")->check(CLI::Range(0.0, 1.0));
       sub->add_option("--particles", o->particles, "Override N")->check(CLI::PositiveNumber);
       sub->add_option("--uncertainty-space", o->space, "d_Sigma in tool (default) or joint space")

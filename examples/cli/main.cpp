@@ -1,6 +1,7 @@
 // The `ece` command-line tool: one binary, one subcommand per file (cmd_*.cpp).
 #include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "command.hpp"
 
@@ -12,6 +13,15 @@ int main(int argc, char** argv) {
   std::sort(commands.begin(), commands.end(),
             [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& c : commands) c.setup(app);
+  // CLI11 would only say "A subcommand is required" for a misspelt one: name it instead.
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(commands.begin(), commands.end(),
+                   [&](const auto& c) { return c.name == argv[1]; })) {
+    std::string known;
+    for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c.name;
+    std::cerr << "ece: error: unknown command \"" << argv[1] << "\" (expected " << known << ")\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

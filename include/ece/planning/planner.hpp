@@ -58,10 +58,7 @@ class Planner {
     ctx_.setTermination(&ptc);
     ptc_ = &ptc;
     const auto& det = ctx_.detector();
-    belief::ContactList scratch;
-    if (det.classify(problem_.goal, scratch) == sensing::ContactStatus::Invalid)
-      return finish(PlannerStatus::INVALID_GOAL);
-    goal_tool_ = ctx_.robot().toolPose(problem_.goal).translation();
+    if (const auto bad = checkEndpoints()) return finish(*bad);
     auto b0 = belief::sampleInitialBelief(
         ctx_.robot(), problem_.start, problem_.sigma_init, settings_.particles, rng_,
         [&](auto& p) { return det.admit(p); }, settings_.start_attempts);
@@ -288,6 +285,19 @@ class Planner {
     const int id = tree_.add(std::move(v));
     expand_->added(tree_, id);
     return id;
+  }
+
+  /// INVALID_GOAL / INVALID_START when the goal or the start mean is in collision (the start's
+  /// particles are redrawn until admissible, so only the mean tells); sets the goal tool.
+  std::optional<PlannerStatus> checkEndpoints() {
+    const auto& det = ctx_.detector();
+    belief::ContactList scratch;
+    if (det.classify(problem_.goal, scratch) == sensing::ContactStatus::Invalid)
+      return PlannerStatus::INVALID_GOAL;
+    goal_tool_ = ctx_.robot().toolPose(problem_.goal).translation();
+    if (det.classify(problem_.start, scratch) == sensing::ContactStatus::Invalid)
+      return PlannerStatus::INVALID_START;
+    return std::nullopt;
   }
 
   PlannerStatus solved(int v) {

@@ -11,6 +11,7 @@
 // CERRT with N = 1, σ_init = σ_motion = 0 and γ = 0 (plain RRT with connect actions).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -18,16 +19,16 @@
 #include <vector>
 
 #include "ece/io/robot_factory.hpp"
-#include "ece/planning/plan_io.hpp"
 #include "ece/planning/contingent.hpp"
 #include "ece/planning/guided.hpp"
+#include "ece/planning/plan_io.hpp"
 #include "ece/planning/planner.hpp"
 #include "ece/sensing/any_sensor.hpp"
 
 namespace ece::planning {
 
 struct SolveOptions {
-  std::string planner = "cerrt";      ///< "cerrt" or "rrt"
+  std::string planner = "cerrt";      ///< one of plannerNames()
   std::optional<std::uint64_t> seed;  ///< default: the problem's seed
   std::optional<double> time_limit;   ///< seconds; default: the problem's
   std::optional<std::int64_t> max_iterations;
@@ -44,17 +45,24 @@ struct SolveResult {
   double time = 0.0;
   std::int64_t iterations = 0;
   std::size_t tree_size = 0;
-  double final_max_tool_error = -1.0;  ///< over the final belief's particles (solved only)
+  double final_max_tool_error = -1.0;       ///< over the final belief's particles (solved only)
   std::vector<geometry::Vec3> final_tools;  ///< final belief's valid particles' tool positions
   bool final_in_contact = false;            ///< every valid final particle touches something
-  double p_pi = 0.0;  ///< P(π) (conformant: 1 when solved)
+  double p_pi = 0.0;                        ///< P(π) (conformant: 1 when solved)
   Json plan;
   Json tree;
 };
 
+/// Every name solveProblem accepts (the CLI's --planner choices).
+inline const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names{"cerrt", "concerrt", "concerrt_strict", "rrt",
+                                              "cet",   "ceet",     "concet",          "conceet"};
+  return names;
+}
+
 inline bool isKnownPlanner(const std::string& name) {
-  return name == "cerrt" || name == "concerrt" || name == "concerrt_strict" || name == "rrt" || name == "cet" || name == "ceet" || name == "concet" ||
-         name == "conceet";
+  const auto& n = plannerNames();
+  return std::find(n.begin(), n.end(), name) != n.end();
 }
 
 /// The problem's noise model for a robot with Dof joints.
@@ -73,9 +81,12 @@ policy::AnyNoise<Dof> makeNoise(const scene::Problem& p, bool zero = false) {
 }
 
 inline SolveResult solveProblem(const scene::Problem& problem, const SolveOptions& o) {
-  if (!isKnownPlanner(o.planner))
-    throw std::invalid_argument("--planner: unknown planner \"" + o.planner +
-                                "\" (expected cerrt, concerrt, concerrt_strict, rrt, cet, ceet, concet or conceet)");
+  if (!isKnownPlanner(o.planner)) {
+    std::string expected;
+    for (const auto& n : plannerNames()) expected += (expected.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("--planner: unknown planner \"" + o.planner + "\" (expected " +
+                                expected + ")");
+  }
   return io::visitRobot(problem.robot, [&](const auto& robot) {
     using R = std::decay_t<decltype(robot)>;
     using T = PlannerTraits<R, sensing::AnySensor, policy::AnyNoise<R::kDof>>;
@@ -96,35 +107,35 @@ inline SolveResult solveProblem(const scene::Problem& problem, const SolveOption
       s.gamma_nn = s.gamma_action = 0.0;
     }
     auto run = [&](auto&& planner) {
-    PlannerTerminationCondition ptc(o.time_limit.value_or(problem.params.time_limit),
-                                    o.max_iterations.value_or(problem.params.max_iterations));
-    SolveResult r;
-    r.seed = pp.seed;
-    configureContingent(planner, o.partition, o.contingent);
-    r.status = planner.solve(ptc);
-    r.p_pi = successProbability(planner);
-    r.time = planner.planningTime();
-    r.iterations = planner.iterations();
-    r.tree_size = searchSize(planner);
-    r.plan = planJson(planner);
-    r.plan["planner"] = o.planner;
-    r.plan["problem"] = problem.name;
-    r.plan["robot"] = problem.robot.type;
-    if (o.want_tree) r.tree = treeJson(planner);
-    const auto path = planner.solutionPath();
-    if (!path.empty()) {
-      const geometry::Vec3 goal_tool = robot.toolPose(pp.goal).translation();
-      double worst = 0.0;
-      r.final_in_contact = true;
-      for (const auto& p : planner.tree()[path.back()].belief.particles)
-        if (p.valid) {
-          r.final_tools.push_back(robot.toolPose(p.q).translation());
-          worst = std::max(worst, (r.final_tools.back() - goal_tool).norm());
-          r.final_in_contact = r.final_in_contact && p.inContact();
-        }
-      r.final_max_tool_error = worst;
-    }
-    return r;
+      PlannerTerminationCondition ptc(o.time_limit.value_or(problem.params.time_limit),
+                                      o.max_iterations.value_or(problem.params.max_iterations));
+      SolveResult r;
+      r.seed = pp.seed;
+      configureContingent(planner, o.partition, o.contingent);
+      r.status = planner.solve(ptc);
+      r.p_pi = successProbability(planner);
+      r.time = planner.planningTime();
+      r.iterations = planner.iterations();
+      r.tree_size = searchSize(planner);
+      r.plan = planJson(planner);
+      r.plan["planner"] = o.planner;
+      r.plan["problem"] = problem.name;
+      r.plan["robot"] = problem.robot.type;
+      if (o.want_tree) r.tree = treeJson(planner);
+      const auto path = planner.solutionPath();
+      if (!path.empty()) {
+        const geometry::Vec3 goal_tool = robot.toolPose(pp.goal).translation();
+        double worst = 0.0;
+        r.final_in_contact = true;
+        for (const auto& p : planner.tree()[path.back()].belief.particles)
+          if (p.valid) {
+            r.final_tools.push_back(robot.toolPose(p.q).translation());
+            worst = std::max(worst, (r.final_tools.back() - goal_tool).norm());
+            r.final_in_contact = r.final_in_contact && p.inContact();
+          }
+        r.final_max_tool_error = worst;
+      }
+      return r;
     };
     auto sensor = sensing::makeSensor(problem.sensor);
     auto noise = makeNoise<R::kDof>(problem, baseline);
@@ -132,8 +143,7 @@ inline SolveResult solveProblem(const scene::Problem& problem, const SolveOption
     if (o.planner == "cet") return run(Cet<T>(robot, problem.scene, sensor, noise, pp, s));
     if (o.planner == "ceet") return run(Ceet<T>(robot, problem.scene, sensor, noise, pp, s));
     if (o.planner == "concet") return run(ConCet<T>(robot, problem.scene, sensor, noise, pp, s));
-    if (o.planner == "conceet")
-      return run(ConCeet<T>(robot, problem.scene, sensor, noise, pp, s));
+    if (o.planner == "conceet") return run(ConCeet<T>(robot, problem.scene, sensor, noise, pp, s));
     if (o.planner == "concerrt")  // paper §5, Alg. 2: contingent.hpp
       return run(ConCerrt<T>(robot, problem.scene, sensor, noise, pp, s));
     if (o.planner == "concerrt_strict")

@@ -166,11 +166,7 @@ Simulated<typename Ctx::Robot> simulateSlide(const Ctx& ctx, const typename Ctx:
   const auto& set = ctx.settings();
   Simulated<typename Ctx::Robot> out{start, StopEvent::Target, 0};
   auto& p = out.particle;
-  auto fail = [&](StopEvent e) {
-    p.valid = false;
-    out.event = e;
-    return out;
-  };
+  auto fail = [&](StopEvent e) { return failWith(out, e); };
   const belief::ContactPoint* cp = slidingContact(start.contacts, cmd.body, cmd.normal);
   if (cp == nullptr || cmd.steps.empty()) return fail(StopEvent::Invalid);
   geometry::Vec3 n, p0;
@@ -222,17 +218,9 @@ Simulated<typename Ctx::Robot> simulateSlide(const Ctx& ctx, const typename Ctx:
       }
     }
     p.q = at_hi;
-    if (det.classify(p.q, p.contacts) == sensing::ContactStatus::Invalid)
-      return fail(StopEvent::Invalid);
-    out.event = t == Touch::Lost ? StopEvent::LostContact : StopEvent::Contact;
-    return out;
+    return stopAt(ctx, out, t == Touch::Lost ? StopEvent::LostContact : StopEvent::Contact);
   }
-  if (cmd.guarded) return fail(StopEvent::Cap);
-  if (out.steps < set.min_steps) return fail(StopEvent::Invalid);
-  if (det.classify(p.q, p.contacts) == sensing::ContactStatus::Invalid)
-    return fail(StopEvent::Invalid);
-  out.event = StopEvent::Target;
-  return out;
+  return finishCommanded(ctx, out, cmd.guarded);
 }
 
 }  // namespace detail
@@ -249,12 +237,13 @@ void setSlideContact(const Ctx& ctx, const typename Ctx::Configuration& q,
   u.contact_local = ctx.linkPose(q, link).inverse() * c.point;
 }
 
-/// Slide toward the target's contact point projected onto the touched plane.
-struct Slide {
+/// Slide (guarded or not) on the touched plane; both share prepareSlide and simulateSlide.
+template <bool Guarded>
+struct SlideMotion {
   template <class Ctx>
   SlideCommand<typename Ctx::Robot> prepare(const Ctx& ctx,
                                             const Action<typename Ctx::Robot>& u) const {
-    return detail::prepareSlide(ctx, u, false);
+    return detail::prepareSlide(ctx, u, Guarded);
   }
   template <class Ctx>
   Simulated<typename Ctx::Robot> simulate(const Ctx& ctx, const typename Ctx::Particle& p,
@@ -264,19 +253,10 @@ struct Slide {
   }
 };
 
+/// Slide toward the target's contact point projected onto the touched plane.
+struct Slide : SlideMotion<false> {};
+
 /// Slide along the initial tangential direction until the contact state changes.
-struct GuardedSlide {
-  template <class Ctx>
-  SlideCommand<typename Ctx::Robot> prepare(const Ctx& ctx,
-                                            const Action<typename Ctx::Robot>& u) const {
-    return detail::prepareSlide(ctx, u, true);
-  }
-  template <class Ctx>
-  Simulated<typename Ctx::Robot> simulate(const Ctx& ctx, const typename Ctx::Particle& p,
-                                          const SlideCommand<typename Ctx::Robot>& c,
-                                          Rng& rng) const {
-    return detail::simulateSlide(ctx, p, c, rng);
-  }
-};
+struct GuardedSlide : SlideMotion<true> {};
 
 }  // namespace ece::policy

@@ -39,6 +39,35 @@ struct LineCommand {
 
 namespace detail {
 
+/// Marks a simulated motion failed with `e` (the particle leaves the belief's valid set).
+template <robot::Robot R>
+Simulated<R> failWith(Simulated<R>& out, StopEvent e) {
+  out.particle.valid = false;
+  out.event = e;
+  return out;
+}
+
+/// Ends a motion at `e` once the final configuration is classified valid (Eq. 1 needs it).
+template <class Ctx>
+Simulated<typename Ctx::Robot> stopAt(const Ctx& ctx, Simulated<typename Ctx::Robot>& out,
+                                      StopEvent e) {
+  auto& p = out.particle;
+  if (ctx.detector().classify(p.q, p.contacts) == sensing::ContactStatus::Invalid)
+    return failWith(out, StopEvent::Invalid);
+  out.event = e;
+  return out;
+}
+
+/// All commanded steps done without an event: a guarded motion failed to find its contact, a
+/// motion shorter than min_steps is too short to count, anything else reached its target.
+template <class Ctx>
+Simulated<typename Ctx::Robot> finishCommanded(const Ctx& ctx, Simulated<typename Ctx::Robot>& out,
+                                               bool guarded) {
+  if (guarded) return failWith(out, StopEvent::Cap);
+  if (out.steps < ctx.settings().min_steps) return failWith(out, StopEvent::Invalid);
+  return stopAt(ctx, out, StopEvent::Target);
+}
+
 /// True when the configuration touches through a pair outside `allowed`.
 template <class Ctx>
 bool touchesOutside(const Ctx& ctx, const typename Ctx::Configuration& q,
@@ -76,11 +105,7 @@ Simulated<typename Ctx::Robot> simulateLine(const Ctx& ctx, const typename Ctx::
   const belief::ContactList& initial = start.contacts;  // start outlives the simulation
   bool in_initial = !initial.empty();
   auto state = ctx.noise().beginAction(rng);
-  auto fail = [&](StopEvent e) {
-    p.valid = false;
-    out.event = e;
-    return out;
-  };
+  auto fail = [&](StopEvent e) { return failWith(out, e); };
   for (int k = 1; k <= cmd.steps; ++k) {
     if (k % set.poll_every == 0 && ctx.shouldStop()) return fail(StopEvent::Aborted);
     const Cfg dq = ctx.noise().perturb(cmd.step, state, rng);
@@ -102,26 +127,28 @@ Simulated<typename Ctx::Robot> simulateLine(const Ctx& ctx, const typename Ctx::
                                     [&](const Cfg& q) { return touchesOutside(ctx, q, initial); })
                    : bisectFirstHit(p.q, dq, tol, [&](const Cfg& q) { return det.touches(q); });
       p.q = hit;
-      if (det.classify(p.q, p.contacts) == sensing::ContactStatus::Invalid)
-        return fail(StopEvent::Invalid);
-      out.event = StopEvent::Contact;
-      return out;
+      return stopAt(ctx, out, StopEvent::Contact);
     }
     p.q = next;
     in_initial = false;
   }
-  if (cmd.guarded) return fail(StopEvent::Cap);
-  if (cmd.steps < set.min_steps) return fail(StopEvent::Invalid);
-  if (det.classify(p.q, p.contacts) == sensing::ContactStatus::Invalid)
-    return fail(StopEvent::Invalid);
-  out.event = StopEvent::Target;
-  return out;
+  return finishCommanded(ctx, out, cmd.guarded);
 }
 
 }  // namespace detail
 
+/// simulate() of the line policies: both run detail::simulateLine on their command.
+struct LineMotion {
+  template <class Ctx>
+  Simulated<typename Ctx::Robot> simulate(const Ctx& ctx, const typename Ctx::Particle& p,
+                                          const LineCommand<typename Ctx::Robot>& c,
+                                          Rng& rng) const {
+    return detail::simulateLine(ctx, p, c, rng);
+  }
+};
+
 /// Straight joint line to the target; stops at the target or at the first contact.
-struct Connect {
+struct Connect : LineMotion {
   template <class Ctx>
   LineCommand<typename Ctx::Robot> prepare(const Ctx& ctx,
                                            const Action<typename Ctx::Robot>& u) const {
@@ -131,16 +158,10 @@ struct Connect {
     if (c.steps > 0) c.step = d / c.steps;
     return c;
   }
-  template <class Ctx>
-  Simulated<typename Ctx::Robot> simulate(const Ctx& ctx, const typename Ctx::Particle& p,
-                                          const LineCommand<typename Ctx::Robot>& c,
-                                          Rng& rng) const {
-    return detail::simulateLine(ctx, p, c, rng);
-  }
 };
 
 /// Straight joint line along target − from until the first contact (at most max_steps).
-struct GuardedMove {
+struct GuardedMove : LineMotion {
   template <class Ctx>
   LineCommand<typename Ctx::Robot> prepare(const Ctx& ctx,
                                            const Action<typename Ctx::Robot>& u) const {
@@ -153,12 +174,6 @@ struct GuardedMove {
       c.steps = ctx.settings().max_steps;
     }
     return c;
-  }
-  template <class Ctx>
-  Simulated<typename Ctx::Robot> simulate(const Ctx& ctx, const typename Ctx::Particle& p,
-                                          const LineCommand<typename Ctx::Robot>& c,
-                                          Rng& rng) const {
-    return detail::simulateLine(ctx, p, c, rng);
   }
 };
 

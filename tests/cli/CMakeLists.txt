@@ -1,0 +1,37 @@
+# Bad input through the command line: each case must exit non-zero with a message naming the
+# field (or option) and the value, without a crash (the sanitizer build runs these too).
+if(NOT TARGET ece_cli)
+  return()
+endif()
+set(P ${ECE_DATA_DIR}/problems)
+set(B ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+
+# ece_cli_expect(<name> <exit code> <regex> <args...>)
+function(ece_cli_expect name exit regex)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME cli:${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ece_cli> "-DARGS=${args}" -DEXIT=${exit}
+                   "-DREGEX=${regex}" -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(cli:${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+ece_cli_expect(missing_file 2 "/nonexistent.json: cannot open" check /nonexistent.json)
+ece_cli_expect(malformed_json 2 "malformed.json.*line 2" check ${B}/malformed.json)
+ece_cli_expect(missing_field 2 "missing_goal.json: missing required field \"goal\"" check ${B}/missing_goal.json)
+ece_cli_expect(infinite_number 2 "infinite_sigma.json: malformed JSON: number overflow parsing '1e999'" check ${B}/infinite_sigma.json)
+ece_cli_expect(negative_size 2 "/goal/tolerance.*-0.1" check ${B}/negative_tolerance.json)
+ece_cli_expect(zero_particles 2 "/planner/particles.*0" check ${B}/zero_particles.json)
+ece_cli_expect(unknown_sensor 2 "/sensor.*sonar" check ${B}/unknown_sensor.json)
+ece_cli_expect(start_in_collision 2 "start_in_collision.json: INVALID_START" plan ${B}/start_in_collision.json)
+ece_cli_expect(start_in_collision_contingent 2 "INVALID_START" plan ${B}/start_in_collision.json --planner concerrt)
+ece_cli_expect(goal_in_collision 2 "INVALID_GOAL" plan ${B}/goal_in_collision.json)
+ece_cli_expect(unknown_planner 1[0-9][0-9] "--planner: .*foo" plan ${P}/gripper_pomdp.json --planner foo)
+ece_cli_expect(zero_time_budget 2 "--time-limit: expected a positive number of seconds, got 0" plan ${P}/gripper_pomdp.json --time-limit 0)
+ece_cli_expect(negative_time_budget 1[0-9][0-9] "--time-limit.*-1" plan ${P}/gripper_pomdp.json --time-limit -1)
+ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/missing_goal.json --trials 0)
+ece_cli_expect(plan_missing 2 "cannot open plan file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
+ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected check" fly)
+
+# The happy path still works and prints its seed.
+ece_cli_expect(plan_gripper_pomdp 0 "seed +1.*EXACT_SOLUTION" plan ${P}/gripper_pomdp.json --seed 1 --time-limit 30)
