@@ -205,17 +205,23 @@ int main() {
     std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/50 (rule)",
                 1e3 * ours.wall / ours.sim, ours.sphere_steps / ours.wall, ours.mean_x,
                 ours.on_hand);
-    // 20 steps per contact still resolve it (the COR is calibrated at the step actually used).
+    // 20-30 steps per contact still resolve it (the COR is calibrated at the step actually used;
+    // docs/granular.md, "Time step").
+    const Outcome mid = run_ours(s, 50.0 / 30.0);
+    std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/30",
+                1e3 * mid.wall / mid.sim, mid.sphere_steps / mid.wall, mid.mean_x, mid.on_hand);
     const Outcome coarse = run_ours(s, 2.5);
     std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/20",
                 1e3 * coarse.wall / coarse.sim, coarse.sphere_steps / coarse.wall, coarse.mean_x,
                 coarse.on_hand);
 #ifdef ECE_HAVE_BULLET
     const Outcome bt = run_bullet(s);
-    std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d | t_c/50 %.2f, t_c/20 %.2f\n", n,
-                "Bullet 1/240 s, 50 it", 1e3 * bt.wall / bt.sim, bt.sphere_steps / bt.wall,
-                bt.mean_x, bt.on_hand, (ours.wall / ours.sim) / (bt.wall / bt.sim),
-                (coarse.wall / coarse.sim) / (bt.wall / bt.sim));
+    const double per_bt = bt.wall / bt.sim;
+    std::printf(
+        "%5d | %-22s | %10.1f %12.3g | %10.3f %12d | t_c/50 %.2f, t_c/30 %.2f, t_c/20 %.2f\n", n,
+        "Bullet 1/240 s, 50 it", 1e3 * per_bt, bt.sphere_steps / bt.wall, bt.mean_x, bt.on_hand,
+        (ours.wall / ours.sim) / per_bt, (mid.wall / mid.sim) / per_bt,
+        (coarse.wall / coarse.sim) / per_bt);
 #else
     std::printf("%5d | Bullet not built (ECE_HAVE_BULLET off)\n", n);
 #endif

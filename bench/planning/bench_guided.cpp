@@ -45,12 +45,6 @@ struct Row {
   double mean = 0, half = 0, median = 0, limit = 0, iters_median = 0;
 };
 
-std::string fmt(double v, int prec = 3) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
-
 /// One panel per problem: a point per planner at the mean with the 95 % whiskers, log time axis.
 void writeSvg(const std::string& path, const std::vector<Row>& rows,
               const std::vector<std::string>& problems, const std::vector<std::string>& planners) {

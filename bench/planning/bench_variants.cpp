@@ -1,11 +1,15 @@
 // Planner variants side by side on the same problems and σ_motion values (paper §8 tables).
 // Usage: bench_planning_variants [seeds=20] [time_s=30] [problem=gripper_pomdp]
-// [noise=file|paper|gain_error]
-//                                [trials=200] [sigma ...]
-// Per variant and σ: runs reaching P(π) = 1, mean P(π), P_success = P(π)·N_succ/N (paper §8: the
-// mean of P(π) over the N runs, failures counting 0), median planning time, and the execution
-// check — M noisy executions per solved run, pooled, with a Wilson 95 % interval — beside the
-// mean P(π) of those runs. Adding a variant to the table is one word in `Variants`.
+//                                [noise=file|paper|gain_error] [trials=200] [sigma ...]
+//        bench_planning_variants diag [seeds=3] [iters=20000] [sigma=0.2] [trials=1000] [M=1000]
+//          (ConCERRT on gripper_pomdp, bounded by iterations: executed failures by cause beside
+//           the planner's own accounting; ECE_DIAG_SVG=file draws seed 1's policy,
+//           ECE_DIAG_REPEAT=1 re-estimates P(π) and re-executes with other seeds)
+// ECE_BENCH_VARIANTS="cerrt,concerrt" restricts the variants run (CPU budget of long sweeps).
+// Per variant and σ: runs with every branch solved ("solved": coverage 1; CERRT: solved), mean
+// P(π), P_success = P(π)·N_succ/N (paper §8: the mean of P(π) over the N runs, failures 0),
+// median planning time, and the execution check — M noisy executions per run with P(π) > 0,
+// pooled, Wilson 95 % — beside the mean P(π) of those runs. Adding a variant is one word.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +19,7 @@
 #include "ece/io/problem_io.hpp"
 #include "ece/planning/execute_policy.hpp"
 #include "ece/planning/variants.hpp"
+#include "ece/viz/draw_policy.hpp"
 
 namespace ep = ece::planning;
 
@@ -59,9 +64,143 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
   return row;
 }
 
+struct Mass {
+  double goal = 0.0, open = 0.0, lost = 0.0;
+};
+
+// Where the root's particle mass goes according to the planner: into goal nodes, into open
+// contingencies, or nowhere (draws that were invalid or ended outside ε_goal when verified).
+template <class G>
+void account(const G& g, int n, double w, bool shares, Mass& m) {
+  const auto& x = g.node(n);
+  if (x.kind == ep::PolicyNodeKind::Goal) {
+    m.goal += w;
+    return;
+  }
+  if (x.kind == ep::PolicyNodeKind::Open) {
+    m.open += w;
+    return;
+  }
+  double out = 0.0;
+  for (const auto& o : x.outcomes) {
+    const double p = shares ? o.share : o.probability;
+    out += p;
+    account(g, o.target, w * p, shares, m);
+  }
+  m.lost += w * std::max(0.0, 1.0 - out);
+}
+
+// Executed trials by cause, as execute.hpp's loop runs them, plus how many took a branch only
+// by the closest-observation rule.
+template <class Pl>
+void diagnose(const Pl& pl, int trials) {
+  using Ctx = typename Pl::Context;
+  const Ctx ctx(pl.context().robot(), pl.context().scene(), pl.context().noise(),
+                ep::executionSettings(pl.settings()));
+  const auto& g = pl.contingent().policy();
+  const auto& robot = ctx.robot();
+  const ece::geometry::Vec3 goal_tool = robot.toolPose(pl.problem().goal).translation();
+  int success = 0, missed = 0, open = 0, invalid = 0, closest = 0, closest_ok = 0, other = 0;
+  for (int i = 0; i < trials; ++i) {
+    auto rng = ep::trialRng(77, i);
+    auto b0 =
+        ece::belief::sampleInitialBelief(robot, pl.problem().start, pl.problem().sigma_init, 1, rng,
+                                         [&](auto& p) { return ctx.detector().admit(p); });
+    if (!b0) {
+      ++other;
+      continue;
+    }
+    auto q = b0->particles.front();
+    int node = g.start();
+    bool used_closest = false, failed = false;
+    while (node >= 0) {
+      auto sim = ece::policy::simulateParticle(ctx, q, g.action(node), rng);
+      if (!sim.particle.valid) {
+        ++invalid;
+        failed = true;
+        break;
+      }
+      q = sim.particle;
+      const auto o = pl.sensor().observe(q.contacts);
+      const int k = g.branch(node, o);
+      if (k >= 0 &&
+          !pl.sensor().same(g.node(node).outcomes[static_cast<std::size_t>(k)].observation, o))
+        used_closest = true;
+      const int next = g.next(node, o);
+      if (next == ep::kNoBranch) {
+        ++open;
+        failed = true;
+        break;
+      }
+      node = next;
+    }
+    closest += used_closest;
+    if (failed) continue;
+    const bool ok =
+        (robot.toolPose(q.q).translation() - goal_tool).norm() <= pl.problem().goal_tolerance;
+    success += ok;
+    missed += !ok;
+    closest_ok += ok && used_closest;
+  }
+  Mass v, s;
+  account(g, g.root(), 1.0, false, v);
+  account(g, g.root(), 1.0, true, s);
+  const auto ci = ece::stats::wilson_interval(success, trials);
+  std::printf(
+      "  planner: P(pi) %.3f (open %.3f, lost %.3f)   N-shares: goal %.3f open %.3f\n"
+      "  executed %d: success %.3f [%.3f, %.3f] %s; missed_goal %.3f open_branch %.3f invalid %.3f"
+      " other %.3f; closest-match used %.3f (of them success %d)\n",
+      v.goal, v.open, v.lost, s.goal, s.open, trials, success / double(trials), ci.low, ci.high,
+      v.goal < ci.low    ? "BELOW"
+      : v.goal > ci.high ? "ABOVE"
+                         : "inside",
+      missed / double(trials), open / double(trials), invalid / double(trials),
+      other / double(trials), closest / double(trials), closest_ok);
+}
+
+int diagMain(int argc, char** argv) {
+  const int seeds = argc > 2 ? std::atoi(argv[2]) : 3;
+  const long long iters = argc > 3 ? std::atoll(argv[3]) : 20000;
+  const double sigma = argc > 4 ? std::atof(argv[4]) : 0.2;
+  const int trials = argc > 5 ? std::atoi(argv[5]) : 1000;
+  const int m = argc > 6 ? std::atoi(argv[6]) : 1000;
+  auto p = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
+  p.sigma_motion.setConstant(sigma);
+  ece::io::visitRobot(p.robot, [&](const auto& robot) {
+    for (int s = 1; s <= seeds; ++s) {
+      auto pl = ep::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
+      pl.contingent().settings.verification_particles = m;
+      pl.solve(ep::PlannerTerminationCondition(1e9, iters));
+      std::printf("seed %d: %s, P(pi) %.3f, coverage %.3f, %zu trees\n", s,
+                  ep::statusName(pl.status()).data(), pl.contingent().probability(),
+                  pl.contingent().policy().coverage(), pl.contingent().treeCount());
+      diagnose(pl, trials);
+      if (const char* svg = std::getenv("ECE_DIAG_SVG"); svg && s == 1)  // seed 1's policy
+        if (FILE* f = std::fopen(svg, "w")) {
+          std::fputs(ece::viz::drawPolicy(ep::planJson(pl)).c_str(), f);
+          std::fclose(f);
+        }
+      if (std::getenv("ECE_DIAG_REPEAT")) {
+        std::printf("  re-estimated:");
+        for (int r = 0; r < 4; ++r) std::printf(" %.3f", pl.contingent().reestimate(pl));
+        for (std::uint64_t es : {78u, 79u, 80u}) {
+          ep::ExecuteOptions eo;
+          eo.trials = trials;
+          eo.seed = es;
+          std::printf("  exec(seed %d) %.3f", static_cast<int>(es),
+                      ep::executeContingent(pl, eo).rate());
+        }
+        std::printf("\n");
+      }
+    }
+  });
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "diag") return diagMain(argc, argv);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
   const double time_s = argc > 2 ? std::atof(argv[2]) : 30.0;
   const std::string name = argc > 3 ? argv[3] : "gripper_pomdp";
@@ -75,7 +214,7 @@ int main(int argc, char** argv) {
   if (noise == "gain_error") base.noise = ece::scene::NoiseKind::GainError;
   std::printf("%s, %d seeds, %.0f s, noise %s, %d executions per solved run\n", name.c_str(), seeds,
               time_s, base.noise == ece::scene::NoiseKind::Paper ? "paper" : "gain_error", trials);
-  std::printf("%-16s %7s %9s %9s %10s %9s %23s\n", "planner", "sigma", "P(pi)=1", "P_succ",
+  std::printf("%-16s %7s %9s %9s %10s %9s %23s\n", "planner", "sigma", "solved", "P_succ",
               "median_s", "P|P>0", "executed [Wilson95]");
   for (double sigma : sigmas) {
     auto p = base;
@@ -83,6 +222,11 @@ int main(int argc, char** argv) {
       for (int i = 0; i < p.sigma_motion.size(); ++i)
         if (p.sigma_motion[i] > 0) p.sigma_motion[i] = sigma;
     ep::forEachVariant(Variants{}, [&]<class V>() {
+      // ECE_BENCH_VARIANTS="cerrt,concerrt": only those (CPU budget of long sweeps).
+      if (const char* only = std::getenv("ECE_BENCH_VARIANTS");
+          only && ("," + std::string(only) + ",").find("," + std::string(V::kName) + ",") ==
+                      std::string::npos)
+        return;
       const Row r = runVariant<V>(p, seeds, time_s, trials);
       auto t = r.times;
       std::sort(t.begin(), t.end());

@@ -214,7 +214,7 @@ const ece::cli::Register reg{
       sub->add_option("--kappa", a->kappa, "ball inertia factor I/(m r^2)")
           ->check(CLI::Range(0.05, 0.6667));
       sub->add_option("--dt-scale", a->dt_scale, "multiply the automatic time step")
-          ->check(CLI::Range(0.01, 2.0));
+          ->check(CLI::Range(0.01, 5.0));
       sub->callback([a] {
         try {
           run(*a);

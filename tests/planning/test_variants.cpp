@@ -116,6 +116,7 @@ TEST_CASE("ContactPartition: one part per tactile contact set, shares, floor, re
   }
   // Contact sets: {2} ×8, {2,4} ×4, {4} ×7, {} ×1 (5 % < 10 % floor: dropped).
   ep::ContactPartition<T> cp;
+  cp.settings.small_parts = ep::SmallParts::Drop;  // this test pins the drop reading
   std::vector<ep::Cell<T>> cells;
   auto b1 = b;
   cp.split(es::TactileSensor{}, b1, 0.0, cells);

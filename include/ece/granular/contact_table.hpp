@@ -31,7 +31,11 @@ class ContactTable {
   /// Capacity rounds up to a power of two; reallocates (call between steps only).
   void reserve(std::size_t capacity) {
     std::size_t c = 16;
-    while (c < capacity) c <<= 1;
+    shift_ = 60;
+    while (c < capacity) {
+      c <<= 1;
+      --shift_;
+    }
     keys_.assign(c, 0);
     stamps_.assign(c, 0);
     states_.assign(c, ContactState{});
@@ -74,13 +78,16 @@ class ContactTable {
   }
 
  private:
+  // Fibonacci hashing: the top bits of the product mix both halves of the key (i << 32 | j).
+  // (Lower bits would ignore i, so every sphere resting on the same body would share a slot.)
   std::size_t slot(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> stamps_;
   std::vector<ContactState> states_;
   std::size_t mask_ = 0;
+  int shift_ = 60;
   std::uint32_t generation_ = 1;
   std::size_t count_ = 0;
 };

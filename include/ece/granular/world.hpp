@@ -12,8 +12,12 @@
 // Model (docs/granular.md): Hertz normal force with calibrated damping (contact.hpp), Mindlin
 // tangential spring with history capped by Coulomb friction, rolling and spinning springs with
 // sliders (EPSD/SDS form), velocity Verlet. Contact history lives in two generation-stamped
-// hash tables (contact_table.hpp); a uniform cell grid is the broad phase above
-// options.grid_threshold spheres. Steps allocate nothing once the world is finalised.
+// hash tables (contact_table.hpp). Broad phase: a Verlet neighbour list (pairs closer than
+// r_i + r_j + skin), rebuilt only when some sphere moved more than skin/2 since the last build,
+// by all pairs or, above options.grid_threshold spheres, a uniform cell grid; the list is kept
+// in (i, j) order, so forces sum in the same order as an all-pairs sweep. Bodies are culled by
+// their world bounding box. Steps allocate nothing once the world is finalised (the list may
+// grow on a rebuild).
 #pragma once
 
 #include <Eigen/Core>
@@ -73,7 +77,8 @@ struct WorldOptions {
   /// Bullet-style velocity damping: v *= (1 - d)^dt each step (PyBullet default 0.04).
   double linear_damping = 0.0;
   double angular_damping = 0.0;
-  int grid_threshold = 100;  ///< use the cell grid above this many spheres
+  int grid_threshold = 100;    ///< build the neighbour list by a cell grid above this many spheres
+  double neighbor_skin = 0.2;  ///< Verlet skin as a fraction of the largest sphere radius
 };
 
 class World {
@@ -119,17 +124,21 @@ class World {
   double kinetic_energy() const;
   double max_speed() const;
   std::size_t contact_count() const { return prev_.size(); }
-  long new_contacts() const { return new_contacts_; }  ///< contacts begun since construction
+  long new_contacts() const { return new_contacts_; }   ///< contacts begun since construction
+  long neighbor_rebuilds() const { return rebuilds_; }  ///< Verlet list builds so far
 
  private:
   void resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
-               const Vec3& w_other, double r_star, double m_star, double i_red, const PairParams& p,
-               std::uint64_t key, Vec3& force, Vec3& torque_i, Vec3& couple);
+               const Vec3& w_other, double r_star, int j, const PairParams& p, std::uint64_t key,
+               Vec3& force, Vec3& torque_i, Vec3& couple);
   void sphere_sphere(int i, int j);
   void sphere_body(int i, int b);
   void compute_forces();
+  void grow_tables(std::size_t capacity);
   void all_pairs();
   void grid_pairs();
+  bool neighbors_stale() const;
+  void build_neighbors();
 
   WorldOptions opt_;
   std::vector<Material> materials_;
@@ -139,8 +148,13 @@ class World {
   std::vector<Body> bodies_;
   std::vector<Vec3> force_, torque_;
   ContactTable prev_, cur_;
-  // cell grid
+  // cell grid and Verlet neighbour list (pairs i < j, sorted; positions at the last build)
   std::vector<int> cell_start_, cell_items_, sphere_cell_;
+  std::vector<std::pair<int, int>> nbr_;
+  std::vector<Vec3> x_ref_;
+  double skin_ = 0.0;
+  long rebuilds_ = 0;
+  std::vector<Vec3> body_lo_, body_hi_;  // world bounding boxes of the bodies, this step
   bool finalized_ = false;
   bool forces_valid_ = false;
   double dt_ = 0.0, time_ = 0.0;
@@ -150,4 +164,5 @@ class World {
 
 }  // namespace ece::granular
 
+#include <ece/granular/detail/neighbors_impl.hpp>
 #include <ece/granular/detail/world_impl.hpp>

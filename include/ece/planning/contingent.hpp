@@ -61,12 +61,17 @@ requires kIsContingent<Pl> Json planJson(const Pl& planner) {
   j["goal"] = {{"configuration", vectorJson(planner.problem().goal)},
                {"tolerance", planner.problem().goal_tolerance}};
   j["p_pi"] = c.probability();
+  j["coverage"] = c.policy().coverage();
   j["trees"] = c.treeCount();
   j["open"] = c.openCount();
   j["forest_size"] = c.forestSize();
   j["partition"] = {{"probability_floor", c.partitionSettings().probability_floor},
                     {"branching_limit", c.partitionSettings().branching_limit},
+                    {"small_parts", c.partitionSettings().small_parts == SmallParts::Merge
+                                        ? "merge into the closest part"
+                                        : "drop"},
                     {"refill", "with replacement from the part"},
+                    {"verification_particles", c.settings.verification_particles},
                     {"mahalanobis_epsilon", c.settings.mahalanobis_epsilon}};
   j["policy"] = policyGraphJson(c.policy(), planner.context().robot());
   j["steps"] = Json::array();

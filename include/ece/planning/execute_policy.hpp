@@ -70,6 +70,7 @@ PolicyGraph<T> policyGraphFromJson(const typename T::Sensor& sensor, const Json&
       o.observation =
           observationFromJson(sensor, outs[k].value("observation", Json()), wk + "/observation");
       o.probability = outs[k].value("probability", 0.0);
+      o.share = outs[k].value("share", o.probability);
       o.target = t;
       g.addOutcome(i, o);
     }

@@ -73,12 +73,16 @@ class RandomExpand {
 
   /// NEAREST_NEIGHBOUR (Alg. 1 line 5): argmin γ·d_Σ/max d_Σ + (1−γ)·d_q/max d_q over the
   /// k nearest vertices in joint distance (kd-tree), maxima guarded against zero.
-  int nearestNeighbour(const Tree<T>& tree, const Configuration& q_rand) {
+  /// `max_failures` ≥ 0 (the guided planners) drops candidates that failed more often, unless
+  /// every candidate did (excludeFailed); the default −1 is CERRT's unchanged query.
+  int nearestNeighbour(const Tree<T>& tree, const Configuration& q_rand, int max_failures = -1) {
     // γ_nn = 0: the score is d_q / max, minimised by the joint-space nearest (no re-scoring).
-    const int k = settings_.gamma_nn > 0.0 ? std::max(1, settings_.k_nearest) : 1;
+    const int k =
+        settings_.gamma_nn > 0.0 || max_failures >= 0 ? std::max(1, settings_.k_nearest) : 1;
     nn_.nearestK(q_rand, static_cast<std::size_t>(k), ids_);
+    if (max_failures >= 0) excludeFailed(tree, max_failures, ids_);
     if (ids_.empty()) return -1;
-    if (k == 1) return static_cast<int>(ids_.front());
+    if (ids_.size() == 1) return static_cast<int>(ids_.front());
     dq_.clear();
     ds_.clear();
     double max_q = 0.0, max_s = 0.0;
@@ -105,6 +109,18 @@ class RandomExpand {
       }
     }
     return best;
+  }
+
+  /// Drop the ids whose vertex failed more than `max_failures` expansions, unless that drops all
+  /// (the original ConCERRT excluded vertices with > 50 failures from NN, notes §3).
+  static void excludeFailed(const Tree<T>& tree, int max_failures,
+                            std::vector<std::uint32_t>& ids) {
+    const auto keep = std::count_if(ids.begin(), ids.end(), [&](std::uint32_t id) {
+      return tree[static_cast<int>(id)].failures <= max_failures;
+    });
+    if (keep == 0) return;
+    std::erase_if(
+        ids, [&](std::uint32_t id) { return tree[static_cast<int>(id)].failures > max_failures; });
   }
 
   /// SELECT_ACTION (Alg. 1 line 6): in contact, slide with probability γ else connect; in free

@@ -7,11 +7,16 @@
 //   planner.expansion().balance().frontier();   // how far along S the tree got
 //
 // EXPAND (Alg. 3 line 7), one proposal:
-// 1. SAMPLE: p = c_next + N(0, (β·r_next)²) per axis (in the tool plane when planar); in the last
-//    sphere the goal tool with probability 1/2 (EET). With probability β, p is projected onto a
-//    face drawn uniformly from the neighbouring surfaces of s ∪ s_next (seek contact).
+// 1. SAMPLE: p = c_next + N(0, β·r_next) per axis, variance β·r as the paper writes it (§6.3,
+//    "N(p_s, β r_s) ... β r_s variance"; EET's code used the standard deviation σ·r, which made
+//    the guided samples 2–4× tighter and CEET ~10× slower to leave b_0 on the large maze), in the
+//    tool plane when planar; in the last sphere the goal tool with probability 1/2 (EET). With
+//    probability β, p is projected onto a face drawn uniformly from the neighbouring surfaces of s
+//    ∪ s_next (seek contact).
 // 2. NEAREST_NEIGHBOUR: argmin γ·d_Σ/max + (1−γ)·d_T/max over the k nearest vertices in tool
-//    position (kd-tree), d_T = ‖tool mean − p‖ (orientation ignored, see guidance.hpp).
+//    position (kd-tree), d_T = ‖tool mean − p‖ (orientation ignored, see guidance.hpp); vertices
+//    with more than 50 failed expansions are left out (the original ConCERRT's rule), as in the
+//    random phase, else one low-d_Σ vertex at a wall wins every query toward s_next and fails.
 // 3. STEER: q_target = steerTool(b_near's mean → p), bounded J⁺ steps. The action follows the
 //    contact state of b_near: in free space connect; in contact slide on the touched face that
 //    the pull presses into (most negative n·(p − tool)), or connect when the pull leaves every
@@ -45,6 +50,8 @@ class CeetExpand {
   using Configuration = typename T::Configuration;
   using Robot = typename T::Robot;
   using Action = typename T::Action;
+  /// Vertices that failed more expansions leave NN (the original ConCERRT's 50, notes §3).
+  static constexpr int kMaxFailures = 50;
 
   CeetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
              const PlannerSettings& settings)
@@ -74,7 +81,12 @@ class CeetExpand {
 
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
-    if (balance_.exploring()) return random_.propose(tree, ctx, rng);
+    if (balance_.exploring()) {
+      const Configuration q_rand = random_.sampleConfiguration(rng);
+      const int near = random_.nearestNeighbour(tree, q_rand, kMaxFailures);
+      if (near < 0) return std::nullopt;
+      return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};
+    }
     const auto& S = guidance_.sequence();
     const int next = balance_.next();
     const auto& sn = S[static_cast<std::size_t>(next)];
@@ -85,7 +97,7 @@ class CeetExpand {
     if (!to_goal) {
       for (int i = 0; i < 3; ++i)
         if (i < 2 || !guidance_.planar())
-          p[i] = sn.center[i] + beta * sn.radius * belief::standardNormal(rng);
+          p[i] = sn.center[i] + std::sqrt(beta * sn.radius) * belief::standardNormal(rng);
       if (guidance_.planar()) p.z() = sn.center.z();
       if (belief::uniform01(rng) < std::min(beta, 1.0))
         seek_contact = projectOntoNeighbour(ctx, rng, p);
@@ -123,6 +135,7 @@ class CeetExpand {
   /// argmin γ·d_Σ/max d_Σ + (1−γ)·d_T/max d_T over the k nearest tool positions.
   int nearestNeighbour(const Tree<T>& tree, const geometry::Vec3& p) {
     tool_nn_.nearestK(p, static_cast<std::size_t>(std::max(1, settings_.k_nearest)), ids_);
+    RandomExpand<T>::excludeFailed(tree, kMaxFailures, ids_);
     if (ids_.empty()) return -1;
     double max_t = 0.0, max_s = 0.0;
     dt_.clear();

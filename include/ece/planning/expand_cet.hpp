@@ -13,7 +13,11 @@
 // configurations and keep the first whose tool is in S (at most `kRejectionAttempts`); when none
 // is, the last draw is pulled by Jacobian steps (steerTool) toward a uniform point of ∪ S, which
 // keeps the draw's null-space randomness without inverse kinematics. Nearest neighbour and action
-// choice are CERRT's (RandomExpand). S is computed once per solve, inside the planning time.
+// choice are CERRT's (RandomExpand), except that a vertex with more than 50 failed expansions
+// leaves NN (the original ConCERRT's rule): S-restricted samples pull from the same directions,
+// so a low-d_Σ vertex beside a wall outside S would otherwise win every query and fail every
+// time (the stall at ~15 k failed iterations/s). S is computed once per solve, inside the
+// planning time.
 #pragma once
 
 #include <optional>
@@ -30,6 +34,8 @@ class CetExpand {
   using Configuration = typename T::Configuration;
   using Robot = typename T::Robot;
   static constexpr int kRejectionAttempts = 64;
+  /// Vertices that failed more expansions leave NN (the original ConCERRT's 50, notes §3).
+  static constexpr int kMaxFailures = 50;
 
   CetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
             const PlannerSettings& settings)
@@ -44,7 +50,7 @@ class CetExpand {
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
     const Configuration q_rand = sampleConfiguration(rng);
-    const int near = random_.nearestNeighbour(tree, q_rand);
+    const int near = random_.nearestNeighbour(tree, q_rand, kMaxFailures);
     if (near < 0) return std::nullopt;
     return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};
   }

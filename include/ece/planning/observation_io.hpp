@@ -4,11 +4,13 @@
 //   ece::sensing::AnySensor s = ece::sensing::makeSensor(problem.sensor);
 //   auto o = ece::planning::observationFromJson(s, step["expected_observation"], "/steps/2");
 //   bool match = s.same(o, s.observe(particle.contacts));
+//   double d = ece::planning::observationDistance(s, o, s.observe(particle.contacts));  // 0: same
 //
 // The inverse of the sensors' toJson: what a plan expects to observe after an action, compared
 // with the sensor's own `same` (so force normals keep their 15° tolerance on replay).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -101,6 +103,66 @@ inline sensing::AnySensor::Observation observationFromJson(const sensing::AnySen
       }
       return Obs(std::in_place_index<2>, o);
     }
+  }
+}
+
+/// How far apart two observations are, for matching one that has no exact branch to the
+/// closest (paper §5: "the policy executes the child whose belief best matches the observed
+/// contact state"). Tactile: the number of patches in one set only. Force/oracle: each contact
+/// of one without a partner (same body and key) in the other counts 1, a partner whose normal
+/// disagrees counts (1 − cos)/2 ∈ (0, 1]. 0 exactly when `same` holds for tactile.
+inline double observationDistance(const sensing::TactileSensor&, std::uint64_t a, std::uint64_t b) {
+  return static_cast<double>(std::popcount(a ^ b));
+}
+
+inline double keyedDistance(const sensing::detail::KeyedNormals& a,
+                            const sensing::detail::KeyedNormals& b) {
+  std::uint32_t used = 0;
+  double d = 0.0;
+  for (const auto& x : a) {
+    int best = -1;
+    double best_cost = 2.0;
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      if ((used & (1u << j)) || b[j].body != x.body || b[j].key != x.key) continue;
+      const double c = sensing::normalsAgree(x.normal, b[j].normal)
+                           ? 0.0
+                           : 0.5 * (1.0 - x.normal.normalized().dot(b[j].normal.normalized()));
+      if (c < best_cost) {
+        best_cost = c;
+        best = static_cast<int>(j);
+      }
+    }
+    if (best < 0) {
+      d += 1.0;
+    } else {
+      used |= 1u << best;
+      d += best_cost;
+    }
+  }
+  return d + static_cast<double>(b.size()) - static_cast<double>(std::popcount(used));
+}
+
+inline double observationDistance(const sensing::ForceSensor&,
+                                  const sensing::ForceSensor::Observation& a,
+                                  const sensing::ForceSensor::Observation& b) {
+  return keyedDistance(a, b);
+}
+inline double observationDistance(const sensing::OracleSensor&,
+                                  const sensing::OracleSensor::Observation& a,
+                                  const sensing::OracleSensor::Observation& b) {
+  return keyedDistance(a, b);
+}
+inline double observationDistance(const sensing::AnySensor& s,
+                                  const sensing::AnySensor::Observation& a,
+                                  const sensing::AnySensor::Observation& b) {
+  if (a.index() != b.index()) return 1e9;
+  switch (s.model.index()) {
+    case 0:
+      return observationDistance(std::get<0>(s.model), std::get<0>(a), std::get<0>(b));
+    case 1:
+      return keyedDistance(std::get<1>(a), std::get<1>(b));
+    default:
+      return keyedDistance(std::get<2>(a), std::get<2>(b));
   }
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ece/belief/random.hpp"
+#include "ece/planning/observation_io.hpp"
 #include "ece/planning/tree.hpp"
 #include "ece/sensing/sensor_model.hpp"
 
@@ -59,26 +60,41 @@ struct NoPartition {
   }
 };
 
+/// What happens to a part whose share is below the floor.
+enum class SmallParts {
+  Merge,  ///< its particles join the kept part with the closest observation (no mass lost)
+  Drop,   ///< it is removed and its mass is lost to P(π) (the original's per-cluster check)
+};
+
 /// Limits of contingent partitioning (notes §3.1; the original's K_contingency_limit and 10 %).
 struct PartitionSettings {
-  double probability_floor = 0.1;  ///< parts with a smaller share are dropped (mass lost to P(π))
+  double probability_floor = 0.1;  ///< parts with a smaller share do not split off
   int branching_limit = 5;         ///< K: Σ(#parts − 1) accumulated along a root → leaf path
+  SmallParts small_parts = SmallParts::Merge;
 };
 
 /// Contingent validity (ConCERRT, paper §5.2): b_new is split by observation into parts.
-/// A part's probability is its share of b_new's particles, p(b_i | b_near, u) ≈ |Q(b_i)|/N;
-/// parts below the floor are dropped. Tactile observations are clustered by the exact set of
-/// touching patches, force observations by normals within 15° (`sensor.same`, greedy against
-/// each part's first particle). Parts keep their own particles; `refill` tops them up to N.
+/// A part's probability is its share of b_new's particles, p(b_i | b_near, u) ≈ |Q(b_i)|/N.
+/// Tactile observations are clustered by the exact set of touching patches, force observations
+/// by normals within 15° (`sensor.same`, greedy against each part's first particle). A part below
+/// the floor does not split off ("a branch under 10 % stops the split", notes §3.1): by default
+/// its particles stay with the kept part whose observation is closest — the branch execution
+/// follows when it observes that contact state (PolicyGraph::next) — so no mass is lost.
+/// Parts keep their own particles; `refill` tops them up to N.
 template <class T>
 struct ContactPartition {
   static constexpr bool kConformant = false;
   PartitionSettings settings{};
 
-  /// IS_VALID + BELIEF_PARTITIONING (paper §5.2, after Alg. 1 line 8): Eq. 1 on the whole
-  /// belief, then one cell per observation class holding at least the floor.
+  /// IS_VALID + BELIEF_PARTITIONING (paper §5.2, after Alg. 1 line 8).
   void split(const typename T::Sensor& sensor, typename T::Belief& b, double eps,
              std::vector<Cell<T>>& out) const {
+    splitWith(settings, sensor, b, eps, out);
+  }
+
+  /// Eq. 1 on the whole belief, then one cell per observation class holding at least the floor.
+  static void splitWith(const PartitionSettings& ps, const typename T::Sensor& sensor,
+                        typename T::Belief& b, double eps, std::vector<Cell<T>>& out) {
     out.clear();
     const int n = static_cast<int>(b.particles.size());
     int valid = 0;
@@ -96,12 +112,38 @@ struct ContactPartition {
       }
       out[c].belief.particles.push_back(std::move(p));
     }
+    // 1e-12: a share equal to the floor (2 of 20 at 10 %) is kept despite rounding.
+    auto small = [&](const Cell<T>& c) {
+      return static_cast<double>(c.belief.particles.size()) <
+             (ps.probability_floor - 1e-12) * static_cast<double>(n);
+    };
+    if (ps.small_parts == SmallParts::Merge && out.size() > 1) {
+      std::size_t largest = 0;
+      for (std::size_t c = 1; c < out.size(); ++c)
+        if (out[c].belief.particles.size() > out[largest].belief.particles.size()) largest = c;
+      std::vector<char> keep(out.size());
+      for (std::size_t c = 0; c < out.size(); ++c) keep[c] = c == largest || !small(out[c]);
+      for (std::size_t c = 0; c < out.size(); ++c) {
+        if (keep[c]) continue;
+        std::size_t to = largest;  // closest observation, ties to the larger part
+        double best = 1e300;
+        for (std::size_t k = 0; k < out.size(); ++k) {
+          if (!keep[k]) continue;
+          const double d = observationDistance(sensor, out[c].observation, out[k].observation);
+          if (d < best ||
+              (d == best && out[k].belief.particles.size() > out[to].belief.particles.size())) {
+            best = d;
+            to = k;
+          }
+        }
+        for (auto& p : out[c].belief.particles) out[to].belief.particles.push_back(std::move(p));
+        out[c].belief.particles.clear();
+      }
+      std::erase_if(out, [](const Cell<T>& c) { return c.belief.particles.empty(); });
+    }
     for (auto& c : out)
       c.probability = static_cast<double>(c.belief.particles.size()) / static_cast<double>(n);
-    // 1e-12: a share equal to the floor (2 of 20 at 10 %) is kept despite rounding.
-    std::erase_if(out, [&](const Cell<T>& c) {
-      return c.probability < settings.probability_floor - 1e-12;
-    });
+    if (ps.small_parts == SmallParts::Drop) std::erase_if(out, small);
   }
 
   /// Resample a part back to n particles, drawing with replacement from its own particles
@@ -116,14 +158,15 @@ struct ContactPartition {
   }
 };
 
-/// ContactPartition that loses no mass: an extension that would drop a part below the floor is
-/// invalid as a whole (the notes' §3.1 "any branch under 10 % should stop the split"), so every
-/// solved path keeps all its particles and P(π) = 1 is reachable.
+/// The drop reading made lossless: an extension that would drop a part below the floor is
+/// invalid as a whole, so every solved path keeps all its particles and P(π) = 1 is reachable.
 template <class T>
 struct StrictContactPartition : ContactPartition<T> {
   void split(const typename T::Sensor& sensor, typename T::Belief& b, double eps,
              std::vector<Cell<T>>& out) const {
-    ContactPartition<T>::split(sensor, b, eps, out);
+    auto ps = this->settings;
+    ps.small_parts = SmallParts::Drop;
+    ContactPartition<T>::splitWith(ps, sensor, b, eps, out);
     double mass = 0.0;
     for (const auto& c : out) mass += c.probability;
     if (mass < 1.0 - 1e-9 && eps <= 0.0) out.clear();

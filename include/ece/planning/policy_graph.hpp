@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "ece/planning/observation_io.hpp"
 #include "ece/planning/plan_io.hpp"
 #include "ece/planning/tree.hpp"
 
@@ -46,7 +47,8 @@ inline const char* policyNodeKindName(PolicyNodeKind k) {
 template <class T>
 struct PolicyOutcome {
   typename T::Observation observation{};  ///< the contact state that selects this branch
-  double probability = 0.0;               ///< p(target | node, action)
+  double probability = 0.0;  ///< p(target | node, action), from M verification draws (or = share)
+  double share = 0.0;        ///< |Q(b_i)|/N of the N planning particles (the paper's estimate)
   int target = -1;
   policy::StopEvent event = policy::StopEvent::Target;  ///< how most particles' motion ended
 };
@@ -118,6 +120,12 @@ class PolicyGraph {
   }
   /// P(π) = P(b_0).
   double probability() const { return root_ >= 0 ? probability(root_) : 0.0; }
+  /// The same sum over the N-particle shares: 1 when no branch is open (Alg. 2's stop).
+  double coverage() const {
+    if (root_ < 0) return 0.0;
+    std::vector<double> memo(nodes_.size(), -1.0);
+    return prob(root_, memo, true);
+  }
 
   /// Ancestors of n (through outcome edges) and n itself.
   std::vector<char> ancestors(int n) const {
@@ -141,36 +149,49 @@ class PolicyGraph {
   const typename T::Action& action(int n) const {
     return nodes_[static_cast<std::size_t>(n)].action;
   }
-  /// The branch whose observation matches (the first, in partition order); into a goal node:
-  /// kPlanEnd; into an open contingency, or no match: kNoBranch — except that an action with a
-  /// goal branch lets the goal test decide an unmatched observation (as a linear plan's last step).
+  /// The branch whose observation matches (the first, in partition order), else the closest one
+  /// (observationDistance: small parts were merged into the closest part while planning); into a
+  /// goal node: kPlanEnd; into an open contingency or with no outcomes: kNoBranch.
   int next(int n, const typename T::Observation& o) const {
+    const int k = branch(n, o);
+    if (k < 0) return kNoBranch;
+    const auto& out = nodes_[static_cast<std::size_t>(n)].outcomes[static_cast<std::size_t>(k)];
+    const Node& t = nodes_[static_cast<std::size_t>(out.target)];
+    if (t.kind == PolicyNodeKind::Goal) return kEnd;
+    if (t.kind == PolicyNodeKind::Open) return kNoBranch;
+    return out.target;
+  }
+  /// Index of the outcome of node n that observation o selects, or -1 without outcomes.
+  int branch(int n, const typename T::Observation& o) const {
     const Node& x = nodes_[static_cast<std::size_t>(n)];
-    bool goal_branch = false;
-    for (const auto& out : x.outcomes) {
-      const Node& t = nodes_[static_cast<std::size_t>(out.target)];
-      goal_branch = goal_branch || t.kind == PolicyNodeKind::Goal;
-      if (!sensor_.same(out.observation, o)) continue;
-      if (t.kind == PolicyNodeKind::Goal) return kEnd;
-      if (t.kind == PolicyNodeKind::Open) return kNoBranch;
-      return out.target;
+    int best = -1;
+    double best_d = 1e300;
+    for (std::size_t k = 0; k < x.outcomes.size(); ++k) {
+      if (sensor_.same(x.outcomes[k].observation, o)) return static_cast<int>(k);
+      const double d = observationDistance(sensor_, x.outcomes[k].observation, o);
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(k);
+      }
     }
-    return goal_branch ? kEnd : kNoBranch;
+    return best;
   }
 
  private:
-  double prob(int n) const {
-    if (memo_[static_cast<std::size_t>(n)] >= 0.0) return memo_[static_cast<std::size_t>(n)];
-    if (memo_[static_cast<std::size_t>(n)] == -2.0) return 0.0;  // a cycle (malformed input)
-    memo_[static_cast<std::size_t>(n)] = -2.0;
+  double prob(int n) const { return prob(n, memo_, false); }
+  double prob(int n, std::vector<double>& memo, bool shares) const {
+    if (memo[static_cast<std::size_t>(n)] >= 0.0) return memo[static_cast<std::size_t>(n)];
+    if (memo[static_cast<std::size_t>(n)] == -2.0) return 0.0;  // a cycle (malformed input)
+    memo[static_cast<std::size_t>(n)] = -2.0;
     const Node& x = nodes_[static_cast<std::size_t>(n)];
     double p = 0.0;
     if (x.kind == PolicyNodeKind::Goal) {
       p = 1.0;
     } else if (x.kind == PolicyNodeKind::Connected) {
-      for (const auto& o : x.outcomes) p += o.probability * prob(o.target);
+      for (const auto& o : x.outcomes)
+        p += (shares ? o.share : o.probability) * prob(o.target, memo, shares);
     }
-    return memo_[static_cast<std::size_t>(n)] = std::min(p, 1.0);
+    return memo[static_cast<std::size_t>(n)] = std::min(p, 1.0);
   }
 
   typename T::Sensor sensor_{};
@@ -239,6 +260,7 @@ Json policyGraphJson(const PolicyGraph<T>& g, const typename T::Robot& robot) {
         oj["observation"] = s.toJson(o.observation);
         oj["label"] = contactLabel(robot, oj["observation"]);
         oj["probability"] = o.probability;
+        oj["share"] = o.share;
         oj["target"] = o.target;
         oj["ends_with"] = std::string(policy::stopEventName(o.event));
         outs.push_back(std::move(oj));

@@ -65,10 +65,7 @@ inline int World::add_sphere(const Vec3& x, double radius, int material, const V
   torque_.push_back(Vec3::Zero());
   sphere_cell_.push_back(0);
   cell_items_.push_back(0);
-  if (finalized_ && prev_.capacity() < 64 * spheres_.size()) {
-    prev_.reserve(64 * spheres_.size());
-    cur_.reserve(64 * spheres_.size());
-  }
+  if (finalized_ && prev_.capacity() < 16 * spheres_.size()) grow_tables(64 * spheres_.size());
   return static_cast<int>(spheres_.size()) - 1;
 }
 
@@ -174,17 +171,20 @@ inline void World::finalize() {
     pairs_[static_cast<std::size_t>(u.b * m + u.a)] = p;
     calibrated_.push_back({u.a, u.b});
   }
+  if (!(opt_.neighbor_skin >= 0))
+    throw std::invalid_argument("WorldOptions::neighbor_skin = " +
+                                std::to_string(opt_.neighbor_skin));
   lin_factor_ = std::pow(1.0 - opt_.linear_damping, dt_);
   ang_factor_ = std::pow(1.0 - opt_.angular_damping, dt_);
-  prev_.reserve(64 * spheres_.size() + 64);
-  cur_.reserve(64 * spheres_.size() + 64);
+  // Small tables stay in cache; compute_forces() grows them (keeping the history) if crowded.
+  prev_.reserve(16 * spheres_.size() + 64);
+  cur_.reserve(16 * spheres_.size() + 64);
   finalized_ = true;
 }
 
 inline void World::resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
-                           const Vec3& w_other, double r_star, double m_star, double i_red,
-                           const PairParams& p, std::uint64_t key, Vec3& force, Vec3& torque_i,
-                           Vec3& couple) {
+                           const Vec3& w_other, double r_star, int j, const PairParams& p,
+                           std::uint64_t key, Vec3& force, Vec3& torque_i, Vec3& couple) {
   const Sphere& s = spheres_[static_cast<std::size_t>(i)];
   const Vec3 vc = s.v + s.w.cross(a_i * n) - v_other;
   const double vn = vc.dot(n);  // > 0 while approaching
@@ -194,7 +194,14 @@ inline void World::resolve(int i, const Vec3& n, double delta, double a_i, const
     st = *old;
   } else {
     st = ContactState{};
-    st.sqrt_m = std::sqrt(m_star);  // constant over a contact: computed once
+    // Reduced mass and inertia are constant over a contact: computed once (j < 0: a body).
+    double m_star = s.mass, i_red = s.inertia;
+    if (j >= 0) {
+      const Sphere& o = spheres_[static_cast<std::size_t>(j)];
+      m_star = s.mass * o.mass / (s.mass + o.mass);
+      i_red = s.inertia * o.inertia / (s.inertia + o.inertia);
+    }
+    st.sqrt_m = std::sqrt(m_star);
     st.sqrt_i = std::sqrt(i_red);
     ++new_contacts_;
   }
@@ -275,12 +282,10 @@ inline void World::sphere_sphere(int i, int j) {
   const double ai = si.radius - 0.5 * delta, aj = sj.radius - 0.5 * delta;
   const Vec3 vj = sj.v + sj.w.cross(-aj * n);
   const double r_star = si.radius * sj.radius / rs;
-  const double m_star = si.mass * sj.mass / (si.mass + sj.mass);
-  const double i_red = si.inertia * sj.inertia / (si.inertia + sj.inertia);
   const PairParams& p =
       pairs_[static_cast<std::size_t>(si.material * material_count() + sj.material)];
   Vec3 f, ti, c;
-  resolve(i, n, delta, ai, vj, sj.w, r_star, m_star, i_red, p,
+  resolve(i, n, delta, ai, vj, sj.w, r_star, j, p,
           detail::pair_key(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)), f, ti, c);
   force_[static_cast<std::size_t>(i)] += f;
   force_[static_cast<std::size_t>(j)] -= f;
@@ -329,8 +334,7 @@ inline void World::sphere_body(int i, int bi) {
   const PairParams& p =
       pairs_[static_cast<std::size_t>(s.material * material_count() + b.material)];
   Vec3 f, ti, c;
-  resolve(i, n, delta, s.radius - 0.5 * delta, vb, b.angular_velocity, s.radius, s.mass, s.inertia,
-          p,
+  resolve(i, n, delta, s.radius - 0.5 * delta, vb, b.angular_velocity, s.radius, -1, p,
           detail::pair_key(static_cast<std::uint32_t>(i),
                            detail::kBodyBit | static_cast<std::uint32_t>(bi)),
           f, ti, c);
@@ -340,80 +344,17 @@ inline void World::sphere_body(int i, int bi) {
   ++b.contacts;
 }
 
-inline void World::all_pairs() {
-  const int n = static_cast<int>(spheres_.size());
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) sphere_sphere(i, j);
-}
-
-inline void World::grid_pairs() {
-  const int n = static_cast<int>(spheres_.size());
-  double rmax = 0;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Sphere& s : spheres_) {
-    rmax = std::max(rmax, s.radius);
-    lo = lo.cwiseMin(s.x);
-    hi = hi.cwiseMax(s.x);
-  }
-  double h = 2.0 * rmax;
-  auto dims = [&](double cell) {
-    Eigen::Vector3i d;
-    for (int k = 0; k < 3; ++k) d[k] = static_cast<int>((hi[k] - lo[k]) / cell) + 1;
-    return d;
-  };
-  Eigen::Vector3i dm = dims(h);
-  const long cap = 8L * n + 64;  // keep the cell array bounded when spheres fly apart
-  while (static_cast<long>(dm[0]) * dm[1] * dm[2] > cap) {
-    h *= 1.5;
-    dm = dims(h);
-  }
-  const int cells = dm[0] * dm[1] * dm[2];
-  if (static_cast<int>(cell_start_.size()) < cells + 1)
-    cell_start_.resize(static_cast<std::size_t>(cap + 1));
-  std::fill(cell_start_.begin(), cell_start_.begin() + cells + 1, 0);
-  auto coord = [&](const Vec3& x, int k) {
-    return std::min(dm[k] - 1, static_cast<int>((x[k] - lo[k]) / h));
-  };
-  for (int i = 0; i < n; ++i) {
-    const Vec3& x = spheres_[static_cast<std::size_t>(i)].x;
-    const int c = (coord(x, 2) * dm[1] + coord(x, 1)) * dm[0] + coord(x, 0);
-    sphere_cell_[static_cast<std::size_t>(i)] = c;
-    ++cell_start_[static_cast<std::size_t>(c + 1)];
-  }
-  for (int c = 0; c < cells; ++c)
-    cell_start_[static_cast<std::size_t>(c + 1)] += cell_start_[static_cast<std::size_t>(c)];
-  // counting sort; cell_start_ is restored afterwards by walking back
-  for (int i = 0; i < n; ++i)
-    cell_items_[static_cast<std::size_t>(
-        cell_start_[static_cast<std::size_t>(sphere_cell_[static_cast<std::size_t>(i)])]++)] = i;
-  for (int c = cells; c > 0; --c)
-    cell_start_[static_cast<std::size_t>(c)] = cell_start_[static_cast<std::size_t>(c - 1)];
-  cell_start_[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const Vec3& x = spheres_[static_cast<std::size_t>(i)].x;
-    const int cx = coord(x, 0), cy = coord(x, 1), cz = coord(x, 2);
-    for (int z = std::max(0, cz - 1); z <= std::min(dm[2] - 1, cz + 1); ++z)
-      for (int y = std::max(0, cy - 1); y <= std::min(dm[1] - 1, cy + 1); ++y)
-        for (int xx = std::max(0, cx - 1); xx <= std::min(dm[0] - 1, cx + 1); ++xx) {
-          const int c = (z * dm[1] + y) * dm[0] + xx;
-          for (int k = cell_start_[static_cast<std::size_t>(c)];
-               k < cell_start_[static_cast<std::size_t>(c + 1)]; ++k) {
-            const int j = cell_items_[static_cast<std::size_t>(k)];
-            if (j > i) sphere_sphere(i, j);
-          }
-        }
-  }
+inline void World::grow_tables(std::size_t capacity) {
+  ContactTable bigger;
+  bigger.reserve(capacity);
+  prev_.for_each([&](std::uint64_t k, const ContactState& s) { bigger.insert(k) = s; });
+  prev_ = std::move(bigger);
+  cur_.reserve(prev_.capacity());
 }
 
 inline void World::compute_forces() {
   // Grow the history tables between steps if they get crowded (rare; not per step).
-  if (prev_.size() * 3 > prev_.capacity()) {
-    ContactTable bigger;
-    bigger.reserve(prev_.capacity() * 4);
-    prev_.for_each([&](std::uint64_t k, const ContactState& s) { bigger.insert(k) = s; });
-    prev_ = std::move(bigger);
-    cur_.reserve(prev_.capacity());
-  }
+  if (prev_.size() * 3 > prev_.capacity()) grow_tables(prev_.capacity() * 4);
   cur_.clear();
   const std::size_t n = spheres_.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -424,14 +365,41 @@ inline void World::compute_forces() {
     b.force.setZero();
     b.contacts = 0;
   }
-  if (static_cast<int>(n) > opt_.grid_threshold)
-    grid_pairs();
-  else
-    all_pairs();
+  if (neighbors_stale()) build_neighbors();
+  for (const auto& [i, j] : nbr_) sphere_sphere(i, j);
+  // A sphere can touch a body only if its centre lies in the body's world box grown by its
+  // radius; half-spaces are unbounded and always tested.
   const int nb = body_count();
-  for (int i = 0; i < static_cast<int>(n); ++i)
-    for (int b = 0; b < nb; ++b)
-      if (bodies_[static_cast<std::size_t>(b)].enabled) sphere_body(i, b);
+  if (body_lo_.size() != bodies_.size()) {
+    body_lo_.resize(bodies_.size());
+    body_hi_.resize(bodies_.size());
+  }
+  for (int b = 0; b < nb; ++b) {
+    const Body& bd = bodies_[static_cast<std::size_t>(b)];
+    Vec3& lo = body_lo_[static_cast<std::size_t>(b)];
+    Vec3& hi = body_hi_[static_cast<std::size_t>(b)];
+    if (bd.kind == BodyKind::box) {
+      const Vec3 e = bd.rotation.cwiseAbs() * bd.half_extents;
+      lo = bd.center - e;
+      hi = bd.center + e;
+    } else {
+      lo.setConstant(-std::numeric_limits<double>::infinity());
+      hi.setConstant(std::numeric_limits<double>::infinity());
+    }
+  }
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    const Sphere& s = spheres_[static_cast<std::size_t>(i)];
+    for (int b = 0; b < nb; ++b) {
+      if (!bodies_[static_cast<std::size_t>(b)].enabled) continue;
+      const Vec3& lo = body_lo_[static_cast<std::size_t>(b)];
+      const Vec3& hi = body_hi_[static_cast<std::size_t>(b)];
+      const double r = s.radius;
+      if (s.x.x() < lo.x() - r || s.x.x() > hi.x() + r || s.x.y() < lo.y() - r ||
+          s.x.y() > hi.y() + r || s.x.z() < lo.z() - r || s.x.z() > hi.z() + r)
+        continue;
+      sphere_body(i, b);
+    }
+  }
   std::swap(prev_, cur_);
   forces_valid_ = true;
 }

@@ -12,7 +12,8 @@
 // already inside a connected belief (Mahalanobis d_M < ε_M for every particle, same observation),
 // or a noisy connect toward a connected belief's mean — partitioned as well — lands a part inside
 // one. Then UPDATE: the tree's path joins the policy and B_connected, its unsolved siblings join
-// B_open with trees of their own. Stops at P(π) = 1 or when time is up.
+// B_open with trees of their own, and every transition probability of π is re-estimated from M
+// fresh draws (verify). Stops when no branch is open (coverage 1) or when time is up.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +28,7 @@
 #include "ece/planning/policy_graph.hpp"
 #include "ece/planning/status.hpp"
 #include "ece/planning/termination.hpp"
+#include "ece/policy/local_policy.hpp"
 
 namespace ece::planning {
 
@@ -34,6 +36,8 @@ struct ContingentSettings {
   double mahalanobis_epsilon = 2.0;  ///< ε_M (paper §5.2)
   double regularization = 0.0;       ///< λ added as λ²I to a connected Σ (0: the step δ)
   int max_connect_targets = 0;  ///< connected beliefs tried per new part, nearest first (0: all)
+  int verification_particles = 1000;        ///< M draws of b_0 in verify (0: keep the N-shares)
+  int final_verification_particles = 4000;  ///< M once more when solve ends (0: skip)
 };
 
 template <class T, class E, class P>
@@ -63,6 +67,24 @@ class ContingentSolver {
     return n;
   }
 
+  /// verify() once more on the final π with new draws (diagnostics: the estimate's own spread).
+  template <class Pl>
+  double reestimate(Pl& pl) {
+    verify(pl, graph_.size(), settings.final_verification_particles);
+    return graph_.probability();
+  }
+
+  /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks).
+  template <class Pl>
+  PlannerStatus done(Pl& pl, PlannerStatus s) {
+    if (settings.final_verification_particles > 0 && settings.verification_particles > 0) {
+      verify(pl, graph_.size(), settings.final_verification_particles);
+      if (s == PlannerStatus::APPROXIMATE_SOLUTION && graph_.probability() <= 0.0)
+        s = PlannerStatus::TIMEOUT;
+    }
+    return pl.finish(s);
+  }
+
   /// Alg. 2. `pl` is the Planner (this class is its friend): its context, sensor, generator,
   /// SIMULATE and Partition are shared with the conformant loop.
   template <class Pl>
@@ -76,10 +98,7 @@ class ContingentSolver {
     pl.ptc_ = &ptc;
     graph_.clear(pl.sensor_);
     const auto& det = pl.ctx_.detector();
-    belief::ContactList scratch;
-    if (det.classify(pl.problem_.goal, scratch) == sensing::ContactStatus::Invalid)
-      return pl.finish(PlannerStatus::INVALID_GOAL);
-    pl.goal_tool_ = pl.ctx_.robot().toolPose(pl.problem_.goal).translation();
+    if (const auto bad = pl.checkEndpoints()) return pl.finish(*bad);
     auto b0 = belief::sampleInitialBelief(
         pl.ctx_.robot(), pl.problem_.start, pl.problem_.sigma_init, pl.settings_.particles, pl.rng_,
         [&](auto& p) { return det.admit(p); }, pl.settings_.start_attempts);
@@ -100,7 +119,7 @@ class ContingentSolver {
         ptc.countIteration();
         ++pl.iterations_;
         expand(pl, *forest_[i]);  // lines 8–11
-        if (graph_.probability() >= 1.0 - 1e-9) return pl.finish(PlannerStatus::EXACT_SOLUTION);
+        if (graph_.coverage() >= 1.0 - 1e-9) return done(pl, PlannerStatus::EXACT_SOLUTION);
       }
       if (!any) break;  // nothing open: the dropped mass cannot come back
       if (pl.settings_.verbose && ptc.elapsed() - last_report >= pl.settings_.progress_period) {
@@ -110,8 +129,8 @@ class ContingentSolver {
                      openCount(), forest_.size());
       }
     }
-    return pl.finish(graph_.probability() > 0.0 ? PlannerStatus::APPROXIMATE_SOLUTION
-                                                : PlannerStatus::TIMEOUT);
+    return done(pl, graph_.probability() > 0.0 ? PlannerStatus::APPROXIMATE_SOLUTION
+                                               : PlannerStatus::TIMEOUT);
   }
 
  private:
@@ -347,7 +366,8 @@ class ContingentSolver {
         part.branching = branching + static_cast<int>(c.cells.size()) - 1;
         t = openNode(pl, part, forbidden);
       }
-      graph_.addOutcome(id, {c.cells[k].observation, c.cells[k].probability, t, c.event});
+      graph_.addOutcome(
+          id, {c.cells[k].observation, c.cells[k].probability, c.cells[k].probability, t, c.event});
     }
   }
 
@@ -355,6 +375,7 @@ class ContingentSolver {
   /// vertices join B_open, unless they connected in this same extension.
   template <class Pl>
   void update(Pl& pl, Entry& e, int end, int first, std::vector<std::optional<Connection>>& conn) {
+    const int fresh = graph_.size();
     const Tree<T>& tree = e.tree;
     const auto path = tree.pathTo(end);
     std::vector<int> node_of(path.size(), -1);
@@ -383,10 +404,107 @@ class ContingentSolver {
           auto* c = w >= first ? &conn[static_cast<std::size_t>(w - first)] : nullptr;
           t = c && *c ? resolve(pl, s, **c, anc) : openNode(pl, s, anc);
         }
-        graph_.addOutcome(node_of[i], {s.observation, s.probability, t, s.event});
+        graph_.addOutcome(node_of[i], {s.observation, s.probability, s.probability, t, s.event});
       }
     }
     e.solved = true;
+    if (settings.verification_particles > 0) verify(pl, fresh, settings.verification_particles);
+  }
+
+  using Particles = std::vector<belief::Particle<typename T::Robot>>;
+
+  /// Re-estimate every p(b_i | b, u) of π: m fresh draws of b_0 pushed through π (topological
+  /// order); at each node the draws that reached it run its action and take `branch`; p_i = share
+  /// selecting outcome i (into a goal node only draws within ε_goal). Unlike the N-shares (kept in
+  /// `share`), free of the selection of passing extensions and of reuse (Inside) by other arrival
+  /// distributions. Open nodes created by this UPDATE (id ≥ fresh) are re-seeded with their draws.
+  template <class Pl>
+  void verify(Pl& pl, int fresh, int m) {
+    const int root = graph_.root();
+    if (root < 0) return;
+    const auto& det = pl.ctx_.detector();
+    auto b0 = belief::sampleInitialBelief(
+        pl.ctx_.robot(), pl.problem_.start, pl.problem_.sigma_init, m, pl.rng_,
+        [&](auto& p) { return det.admit(p); }, pl.settings_.start_attempts);
+    if (!b0) return;
+    std::vector<int> order;  // reverse post-order from the root: parents before children
+    std::vector<char> state(static_cast<std::size_t>(graph_.size()), 0);
+    std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
+    state[static_cast<std::size_t>(root)] = 1;
+    while (!stack.empty()) {
+      auto& [u, k] = stack.back();
+      const auto& outs = std::as_const(graph_).node(u).outcomes;
+      if (k < outs.size()) {
+        const int t = outs[k++].target;
+        if (!state[static_cast<std::size_t>(t)]) {
+          state[static_cast<std::size_t>(t)] = 1;
+          stack.push_back({t, 0});
+        }
+      } else {
+        order.push_back(u);
+        stack.pop_back();
+      }
+    }
+    std::reverse(order.begin(), order.end());
+    std::vector<Particles> arrivals(static_cast<std::size_t>(graph_.size()));
+    arrivals[static_cast<std::size_t>(root)] = std::move(b0->particles);
+    pl.ctx_.setTermination(nullptr);  // bounded work; a half-verified π would be meaningless
+    const int min_steps = pl.ctx_.settings().min_steps;
+    pl.ctx_.settings().min_steps = 0;  // executions, not extensions: no edge is too short
+    for (int u : order) {
+      auto& in_ps = arrivals[static_cast<std::size_t>(u)];
+      const Node& n = std::as_const(graph_).node(u);
+      if (n.kind == PolicyNodeKind::Open && u >= fresh && !in_ps.empty())
+        reseed(pl, u, std::move(in_ps));
+      if (n.kind != PolicyNodeKind::Connected || in_ps.empty()) continue;
+      Belief in, out;
+      in.particles = std::move(in_ps);
+      policy::simulateBelief(
+          pl.ctx_, in, n.action, pl.rng_, [](int, const auto&) { return true; }, out, nullptr);
+      std::vector<int> count(n.outcomes.size(), 0);
+      for (auto& p : out.particles) {
+        if (!p.valid) continue;
+        const int k = graph_.branch(u, pl.sensor_.observe(p.contacts));
+        if (k < 0) continue;
+        const int t = n.outcomes[static_cast<std::size_t>(k)].target;
+        if (std::as_const(graph_).node(t).kind == PolicyNodeKind::Goal) {
+          if (pl.toolError(p.q) > pl.problem_.goal_tolerance) continue;
+        } else {
+          arrivals[static_cast<std::size_t>(t)].push_back(std::move(p));
+        }
+        ++count[static_cast<std::size_t>(k)];
+      }
+      const double m = static_cast<double>(in.particles.size());
+      for (std::size_t k = 0; k < count.size(); ++k)
+        graph_.node(u).outcomes[k].probability = static_cast<double>(count[k]) / m;
+    }
+    pl.ctx_.settings().min_steps = min_steps;
+    pl.ctx_.setTermination(pl.ptc_);
+  }
+
+  /// An open node's belief (and its tree's root, not yet expanded) from real draws, N of them.
+  template <class Pl>
+  void reseed(Pl& pl, int id, Particles ps) {
+    const int n = pl.settings_.particles;
+    for (auto& e : forest_) {
+      if (e->node != id || e->tree.size() != 1) continue;
+      Vertex<T> root;
+      const int m = static_cast<int>(ps.size());
+      for (int i = 0; i < n; ++i)
+        root.belief.particles.push_back(
+            m >= n ? ps[static_cast<std::size_t>(i)]
+                   : ps[static_cast<std::size_t>(belief::uniformIndex(pl.rng_, m))]);
+      root.belief.computeStatistics(pl.ctx_.robot());
+      graph_.node(id).belief = root.belief;
+      root.observation = e->tree[0].observation;
+      root.branching = e->tree[0].branching;
+      root.d_sigma = root.belief.uncertainty(pl.settings_.uncertainty_space);
+      e->tree = Tree<T>{};
+      e->expand = std::make_unique<E>(pl.ctx_, pl.problem_, pl.settings_);
+      e->tree.add(std::move(root));
+      e->expand->added(e->tree, 0);
+      return;
+    }
   }
 
   std::vector<std::unique_ptr<Entry>> forest_;
