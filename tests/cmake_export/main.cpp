@@ -14,6 +14,7 @@ int main() {
   DistanceResult d;
   ball.translation() << 0, 0, 1.5;
   distance(Sphere{0.2}, ball, Box{{1, 1, 1}}, box, DistanceRequest{}, d);
-  std::printf("touching=%d depth=%.3f gap=%.3f\n", touching, res.contact.penetration_depth, d.distance);
+  std::printf("touching=%d depth=%.3f gap=%.3f\n", touching, res.contact.penetration_depth,
+              d.distance);
   return (touching && d.distance > 0.29 && d.distance < 0.31) ? 0 : 1;
 }

@@ -25,8 +25,8 @@ inline ProblemWavefront wavefrontFor(const std::string& path) {
     pw.start = robot.toolPose(io::toConfiguration<R>(pr.start.mean, "/start/mean")).translation();
     pw.goal = robot.toolPose(io::toConfiguration<R>(pr.goal.configuration, "/goal/configuration"))
                   .translation();
-    pw.params = workspace::wavefrontParamsFor(robot, pr.scene, pw.start, pw.goal,
-                                              pr.goal.tolerance, pr.params.seed);
+    pw.params = workspace::wavefrontParamsFor(robot, pr.scene, pw.start, pw.goal, pr.goal.tolerance,
+                                              pr.params.seed);
   });
   pw.result = workspace::computeWavefront(pr.scene, pw.start, pw.goal, pw.params);
   return pw;

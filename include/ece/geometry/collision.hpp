@@ -48,7 +48,7 @@ struct DistanceRequest {
 };
 
 struct DistanceResult {
-  double distance = 0.0;        ///< signed: > 0 separated, < 0 penetrating
+  double distance = 0.0;  ///< signed: > 0 separated, < 0 penetrating
   Vec3 point_on_a = Vec3::Zero();
   Vec3 point_on_b = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();  ///< unit, out of B toward A (as for contacts)
@@ -56,11 +56,11 @@ struct DistanceResult {
 
 /// Boolean (and optionally contact) query between two placed shapes. Returns res.collision.
 inline bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-             const CollisionRequest& req, CollisionResult& res);
+                    const CollisionRequest& req, CollisionResult& res);
 
 /// Signed distance between two placed shapes. Returns res.distance.
 inline double distance(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-                const DistanceRequest& req, DistanceResult& res);
+                       const DistanceRequest& req, DistanceResult& res);
 
 }  // namespace ece::geometry
 

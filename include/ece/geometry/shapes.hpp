@@ -89,8 +89,10 @@ inline Aabb aabb(const Shape& shape, const Pose& pose) {
           const double d = s.offset + n.dot(c);
           for (int i = 0; i < 3; ++i) {
             if (std::abs(std::abs(n[i]) - 1.0) < 1e-12) {
-              if (n[i] > 0) b.max[i] = d / n[i];
-              else b.min[i] = d / n[i];
+              if (n[i] > 0)
+                b.max[i] = d / n[i];
+              else
+                b.min[i] = d / n[i];
             }
           }
           return b;

@@ -276,7 +276,7 @@ class Planner {
   /// Tell a stateful Expand policy (CEET: β, k_s, Alg. 3 lines 11–24) how its proposal ended:
   /// `count` vertices were added from index `first` (0: simulation or validity failed).
   void feedback(int near, int first, int count) {
-    if constexpr (requires(ExpandType& e) { e.feedback(tree_, near, first, count); })
+    if constexpr (requires(ExpandType & e) { e.feedback(tree_, near, first, count); })
       expand_->feedback(tree_, near, first, count);
   }
 

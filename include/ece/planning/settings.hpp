@@ -32,8 +32,8 @@ struct PlannerSettings {
   double guarded_max_length = 0.0;  ///< guarded/slide cap in joint units (0: 10/δ steps)
   belief::UncertaintySpace uncertainty_space = belief::UncertaintySpace::Tool;
   NnNormalization nn_normalization = NnNormalization::Candidates;
-  double beta_init = 0.1;  ///< β_init (CEET, Alg. 3 line 4)
-  double alpha = 0.1;      ///< α, rate of β increase (CEET)
+  double beta_init = 0.1;        ///< β_init (CEET, Alg. 3 line 4)
+  double alpha = 0.1;            ///< α, rate of β increase (CEET)
   int start_attempts = 1000;     ///< rejection-sampling draws per initial particle
   bool verbose = false;          ///< progress to stderr, a few times per second
   double progress_period = 0.5;  ///< seconds between progress lines

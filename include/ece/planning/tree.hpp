@@ -46,9 +46,9 @@ struct Vertex {
   int sibling_group = -1;    ///< vertices from one partitioned action share it
   int failures = 0;          ///< failed expansions from this vertex
   bool is_goal = false;
-  double d_sigma = 0.0;  ///< d_Σ in the planner's uncertainty space
+  double d_sigma = 0.0;          ///< d_Σ in the planner's uncertainty space
   double sibling_d_sigma = 0.0;  ///< Σ d_Σ of the other parts of its action (ConCERRT NN)
-  int branching = 0;  ///< Σ(#parts − 1) from the root (ConCERRT's K limit)
+  int branching = 0;             ///< Σ(#parts − 1) from the root (ConCERRT's K limit)
 
   bool inContact() const {
     const int r = belief.reference();

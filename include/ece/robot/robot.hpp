@@ -25,10 +25,10 @@ namespace ece::robot {
 /// A collision body rigidly attached to a link of the robot.
 struct Body {
   std::string name;
-  int link = 0;                      ///< index into linkPoses(); the last link carries the tool
+  int link = 0;  ///< index into linkPoses(); the last link carries the tool
   geometry::Shape shape;
   geometry::Pose offset = geometry::Pose::Identity();  ///< body frame in the link frame
-  bool is_sensor = false;            ///< may touch the environment (tactile patch, ball tool)
+  bool is_sensor = false;  ///< may touch the environment (tactile patch, ball tool)
 };
 
 /// Pairs of bodies that may not touch each other (self-collision), by body index.

@@ -23,7 +23,7 @@ enum class SensorKind { Tactile, Force, Oracle };
 enum class NoiseKind { Paper, GainError };
 
 struct RobotSpec {
-  std::string type;                                ///< "planar_gripper" | "wam"
+  std::string type;                                     ///< "planar_gripper" | "wam"
   geometry::Vec3 base_offset = geometry::Vec3::Zero();  ///< world translation of the base
   Eigen::VectorXd lower_limits;  ///< joint limits overriding the robot's own; empty: keep them
   Eigen::VectorXd upper_limits;
@@ -40,18 +40,18 @@ struct GoalSpec {
 };
 
 struct PlannerParams {
-  int particles = 20;             ///< N
-  double step = 0.005;            ///< δ, joint-space simulation step
-  double gamma = 0.3;             ///< γ: uncertainty weight in NN and action choice
-  double beta_init = 0.1;         ///< β_init (CEET)
-  double alpha = 0.1;             ///< α, rate of β increase (CEET)
-  double goal_bias = 0.1;         ///< probability of sampling the goal
-  double epsilon = 0.0;           ///< ε of Eq. 1: admissible invalid-particle fraction
-  double time_limit = 30.0;       ///< seconds
+  int particles = 20;        ///< N
+  double step = 0.005;       ///< δ, joint-space simulation step
+  double gamma = 0.3;        ///< γ: uncertainty weight in NN and action choice
+  double beta_init = 0.1;    ///< β_init (CEET)
+  double alpha = 0.1;        ///< α, rate of β increase (CEET)
+  double goal_bias = 0.1;    ///< probability of sampling the goal
+  double epsilon = 0.0;      ///< ε of Eq. 1: admissible invalid-particle fraction
+  double time_limit = 30.0;  ///< seconds
   std::int64_t max_iterations = 1'000'000;
   std::uint64_t seed = 1;
-  double guarded_max_length = 0.0;  ///< cap of a guarded move in joint units (0: 10/δ steps)
-  int branching_limit = 5;        ///< contingent planners: K
+  double guarded_max_length = 0.0;      ///< cap of a guarded move in joint units (0: 10/δ steps)
+  int branching_limit = 5;              ///< contingent planners: K
   double min_branch_probability = 0.1;  ///< contingent planners: floor on a part's share
 };
 

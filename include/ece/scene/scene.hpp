@@ -28,10 +28,10 @@ struct Obstacle {
 /// A planar face of an obstacle usable as an environmental constraint (paper §3: an EC).
 struct Surface {
   std::string name;
-  int obstacle = -1;                           ///< index into Scene::obstacles()
+  int obstacle = -1;                                ///< index into Scene::obstacles()
   geometry::Vec3 normal = geometry::Vec3::UnitZ();  ///< outward unit normal
   geometry::Vec3 point = geometry::Vec3::Zero();    ///< a point on the face (its centre)
-  std::vector<geometry::Vec3> polygon;         ///< face corners, counter-clockwise about normal
+  std::vector<geometry::Vec3> polygon;  ///< face corners, counter-clockwise about normal
 };
 
 /// One contact between a robot body and an obstacle.
@@ -42,9 +42,9 @@ struct BodyContact {
 };
 
 struct ContactQuery {
-  bool enable_contact = true;   ///< compute normals/depths (else boolean per pair)
+  bool enable_contact = true;  ///< compute normals/depths (else boolean per pair)
   double security_margin = 0.0;
-  bool stop_at_first = false;   ///< return after the first contact found
+  bool stop_at_first = false;  ///< return after the first contact found
 };
 
 class Scene {

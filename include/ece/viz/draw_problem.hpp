@@ -18,8 +18,10 @@ namespace ece::viz {
 /// Views for a robot: top for 2-DOF planar robots, side + front otherwise.
 template <robot::Robot R>
 std::vector<View> viewsFor(const R&) {
-  if constexpr (R::kDof == 2) return {View::top()};
-  else return {View::side(), View::front()};
+  if constexpr (R::kDof == 2)
+    return {View::top()};
+  else
+    return {View::side(), View::front()};
 }
 
 /// World region worth showing: the scene's bounds, plus the robot at the given configurations.
@@ -30,7 +32,8 @@ geometry::Aabb regionOf(const R& robot, const scene::Scene& scene,
   std::vector<geometry::Pose> X(robot.bodies().size());
   for (const auto& q : qs) {
     robot.bodyPoses(q, X);
-    for (std::size_t i = 0; i < X.size(); ++i) box.extend(geometry::aabb(robot.bodies()[i].shape, X[i]));
+    for (std::size_t i = 0; i < X.size(); ++i)
+      box.extend(geometry::aabb(robot.bodies()[i].shape, X[i]));
   }
   return box;
 }

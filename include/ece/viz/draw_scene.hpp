@@ -22,8 +22,9 @@ namespace ece::viz {
 
 /// Convex hull (counter-clockwise, Andrew's monotone chain) of 2-D points.
 inline std::vector<Vec2> convexHull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(),
-            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   if (p.size() < 3) return p;
   auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
@@ -92,7 +93,8 @@ inline void drawScene(Canvas& c, const scene::Scene& scene, const SceneStyle& st
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   const Vec3 toward_viewer = c.view().P.row(0).transpose().cross(c.view().P.row(1).transpose());
   std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return toward_viewer.dot(obs[a].pose.translation()) < toward_viewer.dot(obs[b].pose.translation());
+    return toward_viewer.dot(obs[a].pose.translation()) <
+           toward_viewer.dot(obs[b].pose.translation());
   });
   for (int i : order) {
     drawShape(c, obs[i].shape, obs[i].pose, st.obstacle);
@@ -118,7 +120,8 @@ void drawRobot(Canvas& c, const R& robot, const typename R::Configuration& q,
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return toward_viewer.dot(X[a].translation()) < toward_viewer.dot(X[b].translation());
   });
-  for (std::size_t i : order) drawShape(c, bodies[i].shape, X[i], bodies[i].is_sensor ? st.sensor : st.body);
+  for (std::size_t i : order)
+    drawShape(c, bodies[i].shape, X[i], bodies[i].is_sensor ? st.sensor : st.body);
 }
 
 /// A small labelled cross at a world point (start and goal markers).

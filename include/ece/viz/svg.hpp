@@ -56,7 +56,7 @@ struct Style {
   std::string stroke = "none";
   double stroke_width = 1.0;  ///< in pixels
   double opacity = 1.0;
-  std::string extra;          ///< raw attributes appended to the element
+  std::string extra;  ///< raw attributes appended to the element
 };
 
 /// A style from its colours (keeps call sites free of partial designated initialisers).
@@ -189,11 +189,20 @@ class Canvas {
     std::string r;
     for (char ch : s) {
       switch (ch) {
-        case '<': r += "&lt;"; break;
-        case '>': r += "&gt;"; break;
-        case '&': r += "&amp;"; break;
-        case '"': r += "&quot;"; break;
-        default: r += ch;
+        case '<':
+          r += "&lt;";
+          break;
+        case '>':
+          r += "&gt;";
+          break;
+        case '&':
+          r += "&amp;";
+          break;
+        case '"':
+          r += "&quot;";
+          break;
+        default:
+          r += ch;
       }
     }
     return r;
@@ -234,7 +243,8 @@ inline std::string document(std::span<const Canvas> panels, const std::string& c
   }
   if (!caption.empty())
     o << "<text x=\"10\" y=\"" << Canvas::num(h + 20 + 14)
-      << "\" font-size=\"12\" font-family=\"sans-serif\">" << Canvas::escape(caption) << "</text>\n";
+      << "\" font-size=\"12\" font-family=\"sans-serif\">" << Canvas::escape(caption)
+      << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }
