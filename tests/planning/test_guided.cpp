@@ -244,3 +244,16 @@ TEST_CASE("guided NN: vertices with more than 50 failures leave the candidates u
   ece::planning::RandomExpand<T>::excludeFailed(tree, 50, all_failed);
   CHECK(all_failed == std::vector<std::uint32_t>{1, 3});  // nothing left otherwise: keep them
 }
+
+TEST_CASE("CEET leaves a start belief wedged in a corridor (gripper_large_maze seed 20)") {
+  // σ_init puts this seed's lowest fingertips 3 mm above inner_1 and the highest fingers 2 cm
+  // below core_n: only near-horizontal short moves are valid from b_0. Guided samples pull down
+  // into the wall, so CEET falls back to random exploration at the first sphere; with uniform
+  // draws only (CERRT's, which also fails this seed) it needed > 85 k iterations.
+  const auto p = load("gripper_large_maze");
+  auto o = opts("ceet", 20);
+  o.max_iterations = 50000;
+  const auto r = ece::planning::solveProblem(p, o);
+  REQUIRE(r.status == PlannerStatus::EXACT_SOLUTION);
+  CHECK(r.final_max_tool_error <= p.goal.tolerance);
+}

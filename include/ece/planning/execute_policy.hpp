@@ -96,15 +96,7 @@ inline ExecutionReport executePolicyJson(const scene::Problem& problem, const Js
     using T = PlannerTraits<R, sensing::AnySensor, policy::AnyNoise<R::kDof>>;
     const sensing::AnySensor sensor = sensing::makeSensor(problem.sensor);
     const auto pol = policyGraphFromJson<T>(sensor, plan["policy"]);
-    PlanningProblem<typename R::Configuration> task;
-    task.start = io::toConfiguration<R>(problem.start.mean, "/start/mean");
-    task.sigma_init = io::toConfiguration<R>(problem.start.sigma_init, "/start/sigma_init");
-    task.goal = io::toConfiguration<R>(problem.goal.configuration, "/goal/configuration");
-    task.goal_tolerance = problem.goal.tolerance;
-    const policy::SimulationContext<R, policy::AnyNoise<R::kDof>> ctx(
-        robot, problem.scene, makeNoise<R::kDof>(problem),
-        executionSettings(settingsFrom(problem.params)));
-    return executePolicy(ctx, sensor, pol, task, o);
+    return detail::executeInProblem(problem, robot, sensor, pol, o);
   });
 }
 

@@ -39,6 +39,15 @@ concept ExpandPolicy = std::constructible_from < E,
   e.added(tree, v);
 };
 
+/// Tell a stateful Expand policy (CEET: β, k_s, Alg. 3 lines 11–24) how its proposal from `near`
+/// ended: `count` vertices were added from index `first` (0: simulation or validity failed).
+/// Stateless policies (RandomExpand, CetExpand) have no feedback(); this is then a no-op.
+template <class E, class T>
+void reportExpansion(E& e, const Tree<T>& tree, int near, int first, int count) {
+  if constexpr (requires { e.feedback(tree, near, first, count); })
+    e.feedback(tree, near, first, count);
+}
+
 template <class T>
 class RandomExpand {
  public:
@@ -57,10 +66,13 @@ class RandomExpand {
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
     const Configuration q_rand = sampleConfiguration(rng);
-    const int near = nearestNeighbour(tree, q_rand);
+    const int near = nearestNeighbour(tree, q_rand, max_failures_);
     if (near < 0) return std::nullopt;
     return Proposal<T>{near, selectAction(tree[near], q_rand, ctx, rng)};
   }
+
+  /// Exclude vertices with more than n failed expansions from NN (−1, CERRT's default: none).
+  void excludeFailuresAbove(int n) { max_failures_ = n; }
 
   /// RANDOM_CONFIG (Alg. 1 line 4): q_goal with probability goal_bias, else uniform in limits.
   Configuration sampleConfiguration(belief::Rng& rng) const {
@@ -155,6 +167,7 @@ class RandomExpand {
   std::vector<std::uint32_t> ids_;
   std::vector<double> dq_, ds_;
   double run_max_q_ = 0.0, run_max_s_ = 0.0;
+  int max_failures_ = -1;
 };
 
 }  // namespace ece::planning

@@ -28,7 +28,8 @@
 //    stopping at the target; the local policies already stop at the event. A sample projected
 //    onto a face is a contact goal, so from free space it is a guarded move directly.
 // 4. SIMULATE: the planner's. β, k_s and backtracking: CeetBalance, fed by feedback() after
-//    every expansion; while it says "explore at random", proposals come from RandomExpand.
+//    every expansion; while it says "explore at random", proposals are CERRT's (RandomExpand),
+//    with half of the random configurations drawn as CET's (tool in S).
 #pragma once
 
 #include <algorithm>
@@ -40,6 +41,7 @@
 
 #include "ece/planning/ceet_balance.hpp"
 #include "ece/planning/expand.hpp"
+#include "ece/planning/expand_cet.hpp"
 #include "ece/planning/guidance.hpp"
 
 namespace ece::planning {
@@ -82,7 +84,15 @@ class CeetExpand {
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
     if (balance_.exploring()) {
-      const Configuration q_rand = random_.sampleConfiguration(rng);
+      // §6.3's "randomly exploring as CERRT", half of the draws CET's (tool in S): uniform
+      // draws alone in the large maze's room pull a frontier stuck in a corridor into walls
+      // (seed 20: 5 of 162 k random expansions succeeded), S-restricted ones alone end random
+      // phases too early on gripper_maze (more backtracking cycles, a heavier tail).
+      const bool in_s = guidance_.solved() && belief::uniform01(rng) < 0.5;
+      const Configuration q_rand =
+          in_s ? CetExpand<T>::sampleInSequence(ctx.robot(), guidance_, goal_, settings_.goal_bias,
+                                                rng)
+               : random_.sampleConfiguration(rng);
       const int near = random_.nearestNeighbour(tree, q_rand, kMaxFailures);
       if (near < 0) return std::nullopt;
       return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};

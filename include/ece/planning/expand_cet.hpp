@@ -58,28 +58,34 @@ class CetExpand {
   /// RANDOM_CONFIG restricted to S: q_goal with probability goal_bias, else tool ∈ S.
   Configuration sampleConfiguration(belief::Rng& rng) const {
     if (!guidance_.solved()) return random_.sampleConfiguration(rng);
-    if (belief::uniform01(rng) < goal_bias_) return goal_;
+    return sampleInSequence(*robot_, guidance_, goal_, goal_bias_, rng);
+  }
+
+  /// The S-restricted draw on its own (CEET's random phase uses it too); `g` must be solved.
+  static Configuration sampleInSequence(const Robot& robot, const Guidance& g,
+                                        const Configuration& goal, double goal_bias,
+                                        belief::Rng& rng) {
+    if (belief::uniform01(rng) < goal_bias) return goal;
     if constexpr (std::is_same_v<Robot, robot::PlanarGripper>) {
-      const geometry::Vec3 p = guidance_.sampleInSequence(rng) - robot_->toolOffset();
+      const geometry::Vec3 p = g.sampleInSequence(rng) - robot.toolOffset();
       return Configuration(p.x(), p.y())
-          .cwiseMax(robot_->lowerLimits())
-          .cwiseMin(robot_->upperLimits());
+          .cwiseMax(robot.lowerLimits())
+          .cwiseMin(robot.upperLimits());
     } else {
       Configuration q;
       for (int a = 0; a < kRejectionAttempts; ++a) {
-        q = uniformConfiguration(rng);
-        if (workspace::inSequence(guidance_.sequence(), robot_->toolPose(q).translation()))
-          return q;
+        q = uniformConfiguration(robot, rng);
+        if (workspace::inSequence(g.sequence(), robot.toolPose(q).translation())) return q;
       }
-      return steerTool(*robot_, q, guidance_.sampleInSequence(rng), guidance_.planar(), 64, 0.1);
+      return steerTool(robot, q, g.sampleInSequence(rng), g.planar(), 64, 0.1);
     }
   }
 
   const Guidance& guidance() const { return guidance_; }
 
  private:
-  Configuration uniformConfiguration(belief::Rng& rng) const {
-    const Configuration lo = robot_->lowerLimits(), hi = robot_->upperLimits();
+  static Configuration uniformConfiguration(const Robot& robot, belief::Rng& rng) {
+    const Configuration lo = robot.lowerLimits(), hi = robot.upperLimits();
     Configuration q;
     for (int i = 0; i < Robot::kDof; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * belief::uniform01(rng);
     return q;

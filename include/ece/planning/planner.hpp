@@ -273,11 +273,8 @@ class Planner {
     return static_cast<policy::StopEvent>(best);
   }
 
-  /// Tell a stateful Expand policy (CEET: β, k_s, Alg. 3 lines 11–24) how its proposal ended:
-  /// `count` vertices were added from index `first` (0: simulation or validity failed).
   void feedback(int near, int first, int count) {
-    if constexpr (requires(ExpandType & e) { e.feedback(tree_, near, first, count); })
-      expand_->feedback(tree_, near, first, count);
+    reportExpansion(*expand_, tree_, near, first, count);
   }
 
   int addVertex(Vertex<T> v) {

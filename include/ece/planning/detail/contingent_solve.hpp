@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "ece/planning/expand.hpp"
 #include "ece/planning/partition.hpp"
 #include "ece/planning/policy_graph.hpp"
 #include "ece/planning/status.hpp"
@@ -38,6 +39,11 @@ struct ContingentSettings {
   int max_connect_targets = 0;  ///< connected beliefs tried per new part, nearest first (0: all)
   int verification_particles = 1000;        ///< M draws of b_0 in verify (0: keep the N-shares)
   int final_verification_particles = 4000;  ///< M once more when solve ends (0: skip)
+  /// Vertices with more failed expansions leave NN in every tree (the original's 50, notes §3.1).
+  int max_failures = 50;
+  /// A re-seeded open root keeps only the draws of its own observation (see reseed; off: with
+  /// max_failures it gave no gain on gripper_pomdp σ 0.4 and lost the strict seed-1 solve).
+  bool reseed_own_observation = false;
 };
 
 template <class T, class E, class P>
@@ -143,6 +149,16 @@ class ContingentSolver {
     std::uint64_t forbidden_version = ~std::uint64_t{0};
   };
 
+  /// A tree's Expand; RandomExpand drops vertices that failed too often from NN (a tree root
+  /// that cannot be extended otherwise takes nearly every proposal).
+  template <class Pl>
+  std::unique_ptr<E> makeExpand(Pl& pl) const {
+    auto x = std::make_unique<E>(pl.ctx_, pl.problem_, pl.settings_);
+    if constexpr (requires { x->excludeFailuresAbove(0); })
+      x->excludeFailuresAbove(settings.max_failures);
+    return x;
+  }
+
   /// How a new part joins B_connected.
   struct Connection {
     enum class Kind { InGoal, Inside, Connect } kind = Kind::InGoal;
@@ -162,15 +178,20 @@ class ContingentSolver {
     if (!pl.simulate(e.tree[near].belief, prop->action, b_new, true) ||
         !pl.isValid(b_new, cells_)) {  // Alg. 1 lines 7–8
       ++e.tree[near].failures;
+      reportExpansion(*e.expand, std::as_const(e.tree), near, -1, 0);
       return;
     }
     const int branching = e.tree[near].branching + static_cast<int>(cells_.size()) - 1;
     if (branching > pl.partition_.settings.branching_limit) {
       ++e.tree[near].failures;
+      reportExpansion(*e.expand, std::as_const(e.tree), near, -1, 0);
       return;
     }
     const int first = static_cast<int>(e.tree.size());
     addParts(pl, e, near, prop->action, pl.last_event_, branching, cells_);
+    // ConCEET's β and k_s follow each tree's own progress, as CEET's do (Alg. 3 lines 11–24).
+    reportExpansion(*e.expand, std::as_const(e.tree), near, first,
+                    static_cast<int>(e.tree.size()) - first);
     std::vector<std::optional<Connection>> conn;
     int solved = -1;
     for (int id = first; id < static_cast<int>(e.tree.size()); ++id) {
@@ -305,7 +326,7 @@ class ContingentSolver {
     const int id = graph_.addNode(std::move(n));
     auto e = std::make_unique<Entry>();
     e->node = id;
-    e->expand = std::make_unique<E>(pl.ctx_, pl.problem_, pl.settings_);
+    e->expand = makeExpand(pl);
     Vertex<T> root;
     root.belief = x.belief;
     root.observation = x.observation;
@@ -413,99 +434,12 @@ class ContingentSolver {
 
   using Particles = std::vector<belief::Particle<typename T::Robot>>;
 
-  /// Re-estimate every p(b_i | b, u) of π: m fresh draws of b_0 pushed through π (topological
-  /// order); at each node the draws that reached it run its action and take `branch`; p_i = share
-  /// selecting outcome i (into a goal node only draws within ε_goal). Unlike the N-shares (kept in
-  /// `share`), free of the selection of passing extensions and of reuse (Inside) by other arrival
-  /// distributions. Open nodes created by this UPDATE (id ≥ fresh) are re-seeded with their draws.
+  /// Re-estimate every p(b_i | b, u) of π from m fresh draws of b_0 (contingent_verify.hpp).
   template <class Pl>
-  void verify(Pl& pl, int fresh, int m) {
-    const int root = graph_.root();
-    if (root < 0) return;
-    const auto& det = pl.ctx_.detector();
-    auto b0 = belief::sampleInitialBelief(
-        pl.ctx_.robot(), pl.problem_.start, pl.problem_.sigma_init, m, pl.rng_,
-        [&](auto& p) { return det.admit(p); }, pl.settings_.start_attempts);
-    if (!b0) return;
-    std::vector<int> order;  // reverse post-order from the root: parents before children
-    std::vector<char> state(static_cast<std::size_t>(graph_.size()), 0);
-    std::vector<std::pair<int, std::size_t>> stack{{root, 0}};
-    state[static_cast<std::size_t>(root)] = 1;
-    while (!stack.empty()) {
-      auto& [u, k] = stack.back();
-      const auto& outs = std::as_const(graph_).node(u).outcomes;
-      if (k < outs.size()) {
-        const int t = outs[k++].target;
-        if (!state[static_cast<std::size_t>(t)]) {
-          state[static_cast<std::size_t>(t)] = 1;
-          stack.push_back({t, 0});
-        }
-      } else {
-        order.push_back(u);
-        stack.pop_back();
-      }
-    }
-    std::reverse(order.begin(), order.end());
-    std::vector<Particles> arrivals(static_cast<std::size_t>(graph_.size()));
-    arrivals[static_cast<std::size_t>(root)] = std::move(b0->particles);
-    pl.ctx_.setTermination(nullptr);  // bounded work; a half-verified π would be meaningless
-    const int min_steps = pl.ctx_.settings().min_steps;
-    pl.ctx_.settings().min_steps = 0;  // executions, not extensions: no edge is too short
-    for (int u : order) {
-      auto& in_ps = arrivals[static_cast<std::size_t>(u)];
-      const Node& n = std::as_const(graph_).node(u);
-      if (n.kind == PolicyNodeKind::Open && u >= fresh && !in_ps.empty())
-        reseed(pl, u, std::move(in_ps));
-      if (n.kind != PolicyNodeKind::Connected || in_ps.empty()) continue;
-      Belief in, out;
-      in.particles = std::move(in_ps);
-      policy::simulateBelief(
-          pl.ctx_, in, n.action, pl.rng_, [](int, const auto&) { return true; }, out, nullptr);
-      std::vector<int> count(n.outcomes.size(), 0);
-      for (auto& p : out.particles) {
-        if (!p.valid) continue;
-        const int k = graph_.branch(u, pl.sensor_.observe(p.contacts));
-        if (k < 0) continue;
-        const int t = n.outcomes[static_cast<std::size_t>(k)].target;
-        if (std::as_const(graph_).node(t).kind == PolicyNodeKind::Goal) {
-          if (pl.toolError(p.q) > pl.problem_.goal_tolerance) continue;
-        } else {
-          arrivals[static_cast<std::size_t>(t)].push_back(std::move(p));
-        }
-        ++count[static_cast<std::size_t>(k)];
-      }
-      const double m = static_cast<double>(in.particles.size());
-      for (std::size_t k = 0; k < count.size(); ++k)
-        graph_.node(u).outcomes[k].probability = static_cast<double>(count[k]) / m;
-    }
-    pl.ctx_.settings().min_steps = min_steps;
-    pl.ctx_.setTermination(pl.ptc_);
-  }
-
-  /// An open node's belief (and its tree's root, not yet expanded) from real draws, N of them.
+  void verify(Pl& pl, int fresh, int m);
+  /// An open node's belief (and its tree's root) from real draws (contingent_verify.hpp).
   template <class Pl>
-  void reseed(Pl& pl, int id, Particles ps) {
-    const int n = pl.settings_.particles;
-    for (auto& e : forest_) {
-      if (e->node != id || e->tree.size() != 1) continue;
-      Vertex<T> root;
-      const int m = static_cast<int>(ps.size());
-      for (int i = 0; i < n; ++i)
-        root.belief.particles.push_back(
-            m >= n ? ps[static_cast<std::size_t>(i)]
-                   : ps[static_cast<std::size_t>(belief::uniformIndex(pl.rng_, m))]);
-      root.belief.computeStatistics(pl.ctx_.robot());
-      graph_.node(id).belief = root.belief;
-      root.observation = e->tree[0].observation;
-      root.branching = e->tree[0].branching;
-      root.d_sigma = root.belief.uncertainty(pl.settings_.uncertainty_space);
-      e->tree = Tree<T>{};
-      e->expand = std::make_unique<E>(pl.ctx_, pl.problem_, pl.settings_);
-      e->tree.add(std::move(root));
-      e->expand->added(e->tree, 0);
-      return;
-    }
-  }
+  void reseed(Pl& pl, int id, Particles ps);
 
   std::vector<std::unique_ptr<Entry>> forest_;
   std::vector<int> connected_;  ///< B_connected without b_g (node ids)
@@ -516,3 +450,5 @@ class ContingentSolver {
 };
 
 }  // namespace ece::planning
+
+#include "ece/planning/detail/contingent_verify.hpp"

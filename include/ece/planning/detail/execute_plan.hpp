@@ -30,6 +30,23 @@ void checkCommand(const R& robot, const typename R::Configuration& q, const std:
   }
 }
 
+/// Run any ExecutionPolicy (a linear plan or a policy graph) in a loaded problem: its start,
+/// σ_init, goal, noise model and the execution settings of its parameters.
+template <robot::Robot R, class Policy>
+ExecutionReport executeInProblem(const scene::Problem& problem, const R& robot,
+                                 const sensing::AnySensor& sensor, const Policy& pol,
+                                 const ExecuteOptions& o) {
+  PlanningProblem<typename R::Configuration> task;
+  task.start = io::toConfiguration<R>(problem.start.mean, "/start/mean");
+  task.sigma_init = io::toConfiguration<R>(problem.start.sigma_init, "/start/sigma_init");
+  task.goal = io::toConfiguration<R>(problem.goal.configuration, "/goal/configuration");
+  task.goal_tolerance = problem.goal.tolerance;
+  const policy::SimulationContext<R, policy::AnyNoise<R::kDof>> ctx(
+      robot, problem.scene, makeNoise<R::kDof>(problem),
+      executionSettings(settingsFrom(problem.params)));
+  return executePolicy(ctx, sensor, pol, task, o);
+}
+
 }  // namespace detail
 
 /// What `ece execute` needs to reproduce the noise a plan was made for (the problem file's,
@@ -182,18 +199,9 @@ inline ExecutionReport executePlan(const scene::Problem& problem, const Json& pl
         "plan/policy: a contingent policy graph; execute it with executePolicyJson "
         "(execute_policy.hpp)");
   return io::visitRobot(problem.robot, [&](const auto& robot) {
-    using R = std::decay_t<decltype(robot)>;
     const sensing::AnySensor sensor = sensing::makeSensor(problem.sensor);
     const auto pol = linearPlanFromJson(robot, problem.scene, sensor, plan, o.check_observations);
-    PlanningProblem<typename R::Configuration> task;
-    task.start = io::toConfiguration<R>(problem.start.mean, "/start/mean");
-    task.sigma_init = io::toConfiguration<R>(problem.start.sigma_init, "/start/sigma_init");
-    task.goal = io::toConfiguration<R>(problem.goal.configuration, "/goal/configuration");
-    task.goal_tolerance = problem.goal.tolerance;
-    const policy::SimulationContext<R, policy::AnyNoise<R::kDof>> ctx(
-        robot, problem.scene, makeNoise<R::kDof>(problem),
-        executionSettings(settingsFrom(problem.params)));
-    auto r = executePolicy(ctx, sensor, pol, task, o);
+    auto r = detail::executeInProblem(problem, robot, sensor, pol, o);
     r.check_observations = o.check_observations;
     return r;
   });
