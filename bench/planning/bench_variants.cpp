@@ -6,11 +6,15 @@
 //           the planner's own accounting; ECE_DIAG_SVG=file draws seed 1's policy,
 //           ECE_DIAG_REPEAT=1 re-estimates P(π) and re-executes with other seeds)
 // ECE_BENCH_VARIANTS="cerrt,concerrt" restricts the variants run (CPU budget of long sweeps).
+// ECE_CONTINGENT="lambda=0.05,k=10,eps_m=2,floor=0.1,failures=50,targets=0" overrides contingent
+// settings (regularisation λ, branching limit K, ε_M, probability floor, NN failure cap, connect
+// targets) to sweep them without recompiling; the values used are printed in the header.
 // Per variant and σ: runs with every branch solved ("solved": coverage 1; CERRT: solved), mean
 // P(π), P_success = P(π)·N_succ/N (paper §8: the mean of P(π) over the N runs, failures 0),
 // median planning time, and the execution check — M noisy executions per run with P(π) > 0,
 // pooled, Wilson 95 % — beside the mean P(π) of those runs. Adding a variant is one word.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -29,9 +33,53 @@ namespace {
 
 struct Row {
   int runs = 0, exact = 0, positive = 0, exec_trials = 0, exec_successes = 0;
-  double p_sum = 0.0, p_solved_sum = 0.0;
+  double p_sum = 0.0, p_solved_sum = 0.0, coverage_sum = 0.0;
   std::vector<double> times;
 };
+
+// Apply ECE_CONTINGENT's key=value list to a contingent planner (no-op for conformant ones).
+template <class Pl>
+void applyContingentOverrides(Pl& planner) {
+  if constexpr (ep::kIsContingent<Pl>) {
+    const char* env = std::getenv("ECE_CONTINGENT");
+    if (!env) return;
+    auto& cs = planner.contingent().settings;
+    auto& ps = planner.partition().settings;
+    std::string all(env);
+    std::size_t pos = 0;
+    while (pos < all.size()) {
+      const std::size_t end = std::min(all.find(',', pos), all.size());
+      const std::string kv = all.substr(pos, end - pos);
+      pos = end + 1;
+      const std::size_t eq = kv.find('=');
+      const std::string k = kv.substr(0, eq);
+      const char* text = eq == std::string::npos ? "" : kv.c_str() + eq + 1;
+      char* rest = nullptr;
+      const double v = std::strtod(text, &rest);
+      if (*text == '\0' || *rest != '\0' || !std::isfinite(v) || v < 0.0) {
+        std::fprintf(stderr, "ECE_CONTINGENT: %s: expected a non-negative number, got \"%s\"\n",
+                     k.c_str(), text);
+        std::exit(2);
+      }
+      if (k == "lambda")
+        cs.regularization = v;
+      else if (k == "k")
+        ps.branching_limit = static_cast<int>(v);
+      else if (k == "eps_m")
+        cs.mahalanobis_epsilon = v;
+      else if (k == "floor")
+        ps.probability_floor = v;
+      else if (k == "failures")
+        cs.max_failures = static_cast<int>(v);
+      else if (k == "targets")
+        cs.max_connect_targets = static_cast<int>(v);
+      else {
+        std::fprintf(stderr, "ECE_CONTINGENT: unknown key \"%s\"\n", k.c_str());
+        std::exit(2);
+      }
+    }
+  }
+}
 
 template <class V>
 Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trials) {
@@ -39,12 +87,17 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
       auto planner = ep::makePlanner<V>(robot, p, static_cast<std::uint64_t>(s));
+      applyContingentOverrides(planner);
       ep::PlannerTerminationCondition ptc(time_s);
       const auto status = planner.solve(ptc);
       const double pp = ep::successProbability(planner);
       ++row.runs;
       row.exact += status == ep::PlannerStatus::EXACT_SOLUTION;
       row.p_sum += pp;
+      if constexpr (ep::kIsContingent<decltype(planner)>)
+        row.coverage_sum += planner.contingent().policy().coverage();
+      else
+        row.coverage_sum += pp;
       row.times.push_back(planner.planningTime());
       if (pp <= 0.0 || trials <= 0) continue;
       ++row.positive;
@@ -169,6 +222,7 @@ int diagMain(int argc, char** argv) {
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
       auto pl = ep::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
+      applyContingentOverrides(pl);
       pl.contingent().settings.verification_particles = m;
       pl.solve(ep::PlannerTerminationCondition(1e9, iters));
       std::printf("seed %d: %s, P(pi) %.3f, coverage %.3f, %zu trees\n", s,
@@ -212,10 +266,12 @@ int main(int argc, char** argv) {
   auto base = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/" + name + ".json");
   if (noise == "paper") base.noise = ece::scene::NoiseKind::Paper;
   if (noise == "gain_error") base.noise = ece::scene::NoiseKind::GainError;
-  std::printf("%s, %d seeds, %.0f s, noise %s, %d executions per solved run\n", name.c_str(), seeds,
-              time_s, base.noise == ece::scene::NoiseKind::Paper ? "paper" : "gain_error", trials);
-  std::printf("%-16s %7s %9s %9s %10s %9s %23s\n", "planner", "sigma", "solved", "P_succ",
-              "median_s", "P|P>0", "executed [Wilson95]");
+  std::printf("%s, %d seeds, %.0f s, noise %s, %d executions per solved run, ECE_CONTINGENT %s\n",
+              name.c_str(), seeds, time_s,
+              base.noise == ece::scene::NoiseKind::Paper ? "paper" : "gain_error", trials,
+              std::getenv("ECE_CONTINGENT") ? std::getenv("ECE_CONTINGENT") : "(defaults)");
+  std::printf("%-16s %7s %9s %9s %9s %10s %9s %23s\n", "planner", "sigma", "solved", "coverage",
+              "P_succ", "median_s", "P|P>0", "executed [Wilson95]");
   for (double sigma : sigmas) {
     auto p = base;
     if (sigma >= 0)
@@ -236,9 +292,9 @@ int main(int argc, char** argv) {
         std::snprintf(exec, sizeof exec, "%.3f [%.3f, %.3f]",
                       static_cast<double>(r.exec_successes) / r.exec_trials, ci.low, ci.high);
       }
-      std::printf("%-16s %7.3f %6d/%-2d %9.3f %10.2f %9.3f %23s\n", V::kName,
-                  p.sigma_motion.maxCoeff(), r.exact, r.runs, r.p_sum / std::max(1, r.runs),
-                  t.empty() ? 0.0 : t[t.size() / 2],
+      std::printf("%-16s %7.3f %6d/%-2d %9.3f %9.3f %10.2f %9.3f %23s\n", V::kName,
+                  p.sigma_motion.maxCoeff(), r.exact, r.runs, r.coverage_sum / std::max(1, r.runs),
+                  r.p_sum / std::max(1, r.runs), t.empty() ? 0.0 : t[t.size() / 2],
                   r.positive > 0 ? r.p_solved_sum / r.positive : 0.0, exec);
       std::fflush(stdout);
     });

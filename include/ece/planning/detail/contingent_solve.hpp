@@ -80,11 +80,19 @@ class ContingentSolver {
     return graph_.probability();
   }
 
-  /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks).
+  /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks), as
+  /// many as the time left affords; with fewer than the in-loop M the last in-loop estimate,
+  /// which covers all of π (every UPDATE ends with one), stands.
   template <class Pl>
   PlannerStatus done(Pl& pl, PlannerStatus s) {
-    if (settings.final_verification_particles > 0 && settings.verification_particles > 0) {
-      verify(pl, graph_.size(), settings.final_verification_particles);
+    int m = settings.final_verification_particles;
+    if (pl.ptc_ && verify_seconds_per_draw_ > 0.0) {
+      const double left = pl.ptc_->timeLimit() - pl.ptc_->elapsed();
+      const double affordable = left / (1.25 * verify_seconds_per_draw_);
+      if (affordable < m) m = affordable >= settings.verification_particles ? int(affordable) : 0;
+    }
+    if (m > 0 && settings.verification_particles > 0) {
+      verify(pl, graph_.size(), m);
       if (s == PlannerStatus::APPROXIMATE_SOLUTION && graph_.probability() <= 0.0)
         s = PlannerStatus::TIMEOUT;
     }
@@ -98,6 +106,7 @@ class ContingentSolver {
     forest_.clear();
     connected_.clear();
     next_group_ = 0;
+    verify_seconds_per_draw_ = 0.0;
     partition_settings_ = pl.partition_.settings;
     pl.rng_.seed(pl.problem_.seed);
     pl.ctx_.setTermination(&ptc);
@@ -116,10 +125,10 @@ class ContingentSolver {
     if (std::as_const(graph_).node(graph_.root()).kind == PolicyNodeKind::Goal)
       return pl.finish(PlannerStatus::EXACT_SOLUTION);
     double last_report = 0.0;
-    while (!ptc()) {  // line 6: while P(π) < 1
+    while (!timeUp(ptc)) {  // line 6: while P(π) < 1
       bool any = false;
       const std::size_t n = forest_.size();
-      for (std::size_t i = 0; i < n && !ptc(); ++i) {  // line 7: every b ∈ B_open
+      for (std::size_t i = 0; i < n && !timeUp(ptc); ++i) {  // line 7: every b ∈ B_open
         if (forest_[i]->solved) continue;
         any = true;
         ptc.countIteration();
@@ -148,6 +157,16 @@ class ContingentSolver {
     std::vector<char> forbidden;  ///< ancestors of `node`: other trees' UPDATEs add to them
     std::uint64_t forbidden_version = ~std::uint64_t{0};
   };
+
+  /// The search stops early enough for the final verification to end within the time limit; its
+  /// cost is extrapolated from the last in-loop verification (draws × seconds per draw, +25 %).
+  bool timeUp(const PlannerTerminationCondition& ptc) const {
+    if (ptc()) return true;
+    if (settings.final_verification_particles <= 0 || settings.verification_particles <= 0)
+      return false;
+    const double reserve = 1.25 * verify_seconds_per_draw_ * settings.final_verification_particles;
+    return ptc.elapsed() + reserve >= ptc.timeLimit();
+  }
 
   /// A tree's Expand; RandomExpand drops vertices that failed too often from NN (a tree root
   /// that cannot be extended otherwise takes nearly every proposal).
@@ -446,6 +465,7 @@ class ContingentSolver {
   PolicyGraph<T> graph_;
   std::vector<Cell<T>> cells_;
   int next_group_ = 0;
+  double verify_seconds_per_draw_ = 0.0;  ///< measured by the last verify (timeUp's reserve)
   PartitionSettings partition_settings_{};
 };
 

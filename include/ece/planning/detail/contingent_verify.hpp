@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 #include <vector>
 
@@ -21,7 +22,8 @@ template <class T, class E, class P>
 template <class Pl>
 void ContingentSolver<T, E, P>::verify(Pl& pl, int fresh, int m) {
   const int root = graph_.root();
-  if (root < 0) return;
+  if (root < 0 || m <= 0) return;
+  const auto started = std::chrono::steady_clock::now();
   const auto& det = pl.ctx_.detector();
   auto b0 = belief::sampleInitialBelief(
       pl.ctx_.robot(), pl.problem_.start, pl.problem_.sigma_init, m, pl.rng_,
@@ -80,6 +82,8 @@ void ContingentSolver<T, E, P>::verify(Pl& pl, int fresh, int m) {
   }
   pl.ctx_.settings().min_steps = min_steps;
   pl.ctx_.setTermination(pl.ptc_);
+  verify_seconds_per_draw_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / m;
 }
 
 /// An open node's belief (and its tree's root, not yet expanded) from real draws, N of them.
