@@ -123,13 +123,14 @@ TEST_CASE("honesty of P(pi): 1000 executions agree with it within the Wilson int
 }
 
 // The final verification runs after the search; the search stops early enough for it to end
-// within the limit. 40 000 final draws (40× an in-loop verification) would overshoot 3 s by far
-// if they were not reserved for; the slack covers one in-loop verification, also under ASan.
+// within the limit. 40 000 final draws (200× an in-loop verification of 200) would overshoot 3 s
+// by far if they were not reserved for; the slack covers one in-loop verification, also under ASan.
 TEST_CASE("ConCERRT honours its time limit with the final verification included") {
   auto p = gripper();
   p.sigma_motion.setConstant(0.4);  // unsolved in 3 s: the limit, not coverage 1, ends the search
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     auto pl = ep::makePlanner<ep::ConCerrtVariant>(robot, p, 2);
+    pl.contingent().settings.verification_particles = 200;
     pl.contingent().settings.final_verification_particles = 40000;
     ep::PlannerTerminationCondition ptc(3.0);
     const auto status = pl.solve(ptc);
