@@ -10,8 +10,8 @@
 #include <random>
 #include <vector>
 
-#include <ece/granular/pile.hpp>
-#include <ece/granular/shovel.hpp>
+#include "ece/granular/pile.hpp"
+#include "ece/granular/shovel.hpp"
 
 #ifdef ECE_HAVE_BULLET
 #include <btBulletDynamicsCommon.h>
@@ -34,36 +34,36 @@ struct Setup {
   std::vector<Vec3> start;
 };
 
-Outcome run_ours(const Setup& s, double dt_scale) {
+Outcome runOurs(const Setup& s, double dt_scale) {
   WorldOptions o;
-  o.rule = CombineRule::pybullet;
+  o.rule = CombineRule::PyBullet;
   o.linear_damping = o.angular_damping = 0.04;
   o.max_impact_speed = 2.5;
   World probe(o);
   {
-    const int b = probe.add_material(tennis_ball(0.18)), t = probe.add_material(rigid_surface());
-    probe.add_half_space(Vec3::Zero(), Vec3::UnitZ(), t);
-    probe.add_sphere(Vec3(0, 0, 1), 0.027, b);
+    const int b = probe.addMaterial(tennisBall(0.18)), t = probe.addMaterial(rigidSurface());
+    probe.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), t);
+    probe.addGrain(Vec3(0, 0, 1), 0.027, b);
     probe.finalize();
     o.dt = probe.dt() * dt_scale;
   }
   World w(o);
-  const int ball = w.add_material(tennis_ball(0.18)), surf = w.add_material(rigid_surface());
+  const int ball = w.addMaterial(tennisBall(0.18)), surf = w.addMaterial(rigidSurface());
   PileSpec spec;
   spec.balls = s.n;
-  PileScene scene = build_scene(w, spec, surf);
+  PileScene scene = buildScene(w, spec, surf);
   Shovel hand(w, surf);
-  for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.set_enabled(b, false);
-  for (const Vec3& x : s.start) w.add_sphere(x, 0.027, ball);
+  for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.setEnabled(b, false);
+  for (const Vec3& x : s.start) w.addGrain(x, 0.027, ball);
   w.finalize();
   const Vec3 d = scene.approach;
   const Vec3 tip0 = scene.center - d * (scene.side / 2 + 0.06);
   const double yaw = std::atan2(d.y(), d.x());
   const auto t0 = std::chrono::steady_clock::now();
   w.advance(kSettle1);
-  for (int f : scene.frame) w.set_enabled(f, false);
+  for (int f : scene.frame) w.setEnabled(f, false);
   w.advance(kSettle2);
-  for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.set_enabled(b, true);
+  for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.setEnabled(b, true);
   const long n = std::lround(kSlide / w.dt());
   for (long k = 0; k < n; ++k) {
     hand.update(tip0 + d * (kSpeed * k * w.dt()), yaw, 0.0, d * kSpeed);
@@ -73,15 +73,15 @@ Outcome run_ours(const Setup& s, double dt_scale) {
   out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.sim = w.time();
   out.sphere_steps = w.steps() * s.n;
-  for (const Sphere& b : w.spheres()) {
+  for (const Grain& b : w.grains()) {
     out.mean_x += b.x.x() / s.n;
-    out.on_hand += hand.above_hand(b.x) && b.x.z() > 0.029;
+    out.on_hand += hand.aboveHand(b.x) && b.x.z() > 0.029;
   }
   return out;
 }
 
 #ifdef ECE_HAVE_BULLET
-Outcome run_bullet(const Setup& s) {
+Outcome runBullet(const Setup& s) {
   btDefaultCollisionConfiguration cfg;
   btCollisionDispatcher disp(&cfg);
   btDbvtBroadphase bp;
@@ -115,10 +115,10 @@ Outcome run_bullet(const Setup& s) {
   add(new btStaticPlaneShape(btVector3(0, 0, 1), 0), 0, id, 0.8, 0.5, 0.001);
   // Mirror our scene's frame and shovel boxes exactly.
   World geo(WorldOptions{});
-  const int surf = geo.add_material(rigid_surface());
+  const int surf = geo.addMaterial(rigidSurface());
   PileSpec spec;
   spec.balls = s.n;
-  PileScene scene = build_scene(geo, spec, surf);
+  PileScene scene = buildScene(geo, spec, surf);
   Shovel hand(geo, surf);
   auto box_tr = [&](const Body& b) {
     btMatrix3x3 m(b.rotation(0, 0), b.rotation(0, 1), b.rotation(0, 2), b.rotation(1, 0),
@@ -133,7 +133,7 @@ Outcome run_bullet(const Setup& s) {
         add(new btBoxShape(btVector3(b.half_extents.x(), b.half_extents.y(), b.half_extents.z())),
             0, box_tr(b), 0.8, 0.5, 0.001));
   }
-  const double r = 0.027, m = 0.18, e = tennis_ball(0.18).restitution;
+  const double r = 0.027, m = 0.18, e = tennisBall(0.18).restitution;
   std::vector<btRigidBody*> balls;
   for (const Vec3& x : s.start) {
     btTransform tr;
@@ -183,7 +183,7 @@ Outcome run_bullet(const Setup& s) {
   for (btRigidBody* b : balls) {
     const btVector3 p = b->getWorldTransform().getOrigin();
     out.mean_x += p.x() / s.n;
-    out.on_hand += hand.above_hand(Vec3(p.x(), p.y(), p.z())) && p.z() > 0.029;
+    out.on_hand += hand.aboveHand(Vec3(p.x(), p.y(), p.z())) && p.z() > 0.029;
   }
   for (auto& b : bodies) world.removeRigidBody(b.get());
   return out;
@@ -200,22 +200,22 @@ int main() {
     std::mt19937_64 rng(42);
     PileSpec spec;
     spec.balls = n;
-    Setup s{n, drop_positions(spec, frame_side(n), rng)};
-    const Outcome ours = run_ours(s, 1.0);
+    Setup s{n, dropPositions(spec, frameSide(n), rng)};
+    const Outcome ours = runOurs(s, 1.0);
     std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/50 (rule)",
                 1e3 * ours.wall / ours.sim, ours.sphere_steps / ours.wall, ours.mean_x,
                 ours.on_hand);
     // 20-30 steps per contact still resolve it (the COR is calibrated at the step actually used;
     // docs/granular.md, "Time step").
-    const Outcome mid = run_ours(s, 50.0 / 30.0);
+    const Outcome mid = runOurs(s, 50.0 / 30.0);
     std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/30",
                 1e3 * mid.wall / mid.sim, mid.sphere_steps / mid.wall, mid.mean_x, mid.on_hand);
-    const Outcome coarse = run_ours(s, 2.5);
+    const Outcome coarse = runOurs(s, 2.5);
     std::printf("%5d | %-22s | %10.1f %12.3g | %10.3f %12d |\n", n, "ours, t_c/20",
                 1e3 * coarse.wall / coarse.sim, coarse.sphere_steps / coarse.wall, coarse.mean_x,
                 coarse.on_hand);
 #ifdef ECE_HAVE_BULLET
-    const Outcome bt = run_bullet(s);
+    const Outcome bt = runBullet(s);
     const double per_bt = bt.wall / bt.sim;
     std::printf(
         "%5d | %-22s | %10.1f %12.3g | %10.3f %12d | t_c/50 %.2f, t_c/30 %.2f, t_c/20 %.2f\n", n,

@@ -3,43 +3,43 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include <ece/granular/world.hpp>
+#include "ece/granular/world.hpp"
 
 using namespace ece::granular;
 
 namespace {
 // 100 balls dropped with random velocities into a box with a moving kinematic paddle: many
 // contacts, fast movers (frequent list rebuilds) and sphere-body contacts.
-std::vector<Sphere> run_box(WorldOptions o, long* rebuilds = nullptr) {
-  o.rule = CombineRule::pybullet;
+std::vector<Grain> runBox(WorldOptions o, long* rebuilds = nullptr) {
+  o.rule = CombineRule::PyBullet;
   World w(o);
-  const int ball = w.add_material(tennis_ball(0.06)), surf = w.add_material(rigid_surface());
+  const int ball = w.addMaterial(tennisBall(0.06)), surf = w.addMaterial(rigidSurface());
   const double L = 0.3, r = 0.027;
-  w.add_half_space(Vec3::Zero(), Vec3::UnitZ(), surf);
+  w.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), surf);
   for (int k = 0; k < 2; ++k) {
     Vec3 nrm = Vec3::Zero();
     nrm[k] = 1;
-    w.add_half_space(Vec3::Zero(), nrm, surf);
-    w.add_half_space(Vec3::Constant(L), -nrm, surf);
+    w.addHalfSpace(Vec3::Zero(), nrm, surf);
+    w.addHalfSpace(Vec3::Constant(L), -nrm, surf);
   }
   const int paddle =
-      w.add_box(Vec3(0.05, 0.15, 0.03), Mat3::Identity(), Vec3(0.01, 0.1, 0.03), surf, true);
+      w.addBox(Vec3(0.05, 0.15, 0.03), Mat3::Identity(), Vec3(0.01, 0.1, 0.03), surf, true);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(r + 0.001, L - r - 0.001), z(r + 0.001, 0.6), vel(-1, 1);
-  while (w.spheres().size() < 100) {  // 19 % of the volume: random placement terminates
+  while (w.grains().size() < 100) {  // 19 % of the volume: random placement terminates
     const Vec3 x(u(rng), u(rng), z(rng));
     bool ok = true;
-    for (auto& s : w.spheres()) ok &= (s.x - x).norm() > 2 * r + 0.001;
-    if (ok) w.add_sphere(x, r, ball, Vec3(vel(rng), vel(rng), vel(rng)));
+    for (auto& s : w.grains()) ok &= (s.x - x).norm() > 2 * r + 0.001;
+    if (ok) w.addGrain(x, r, ball, Vec3(vel(rng), vel(rng), vel(rng)));
   }
   w.finalize();
   for (int k = 0; k < 15000; ++k) {  // 0.9 s: the balls land and pile up
     const Vec3 c(0.05 + 0.2 * w.time(), 0.15, 0.03);
-    w.set_kinematic_state(paddle, c, Mat3::Identity(), Vec3(0.2, 0, 0), Vec3::Zero());
+    w.setKinematicState(paddle, c, Mat3::Identity(), Vec3(0.2, 0, 0), Vec3::Zero());
     w.step();
   }
-  if (rebuilds) *rebuilds = w.neighbor_rebuilds();
-  return w.spheres();
+  if (rebuilds) *rebuilds = w.neighborRebuilds();
+  return w.grains();
 }
 }  // namespace
 
@@ -52,7 +52,7 @@ TEST_CASE("the Verlet list and the grid give bit-identical trajectories", "[gran
   WorldOptions pairs;  // default skin, list built by all pairs
   pairs.grid_threshold = 1000;
   long r_every = 0, r_grid = 0;
-  const auto a = run_box(every_step, &r_every), b = run_box(grid, &r_grid), c = run_box(pairs);
+  const auto a = runBox(every_step, &r_every), b = runBox(grid, &r_grid), c = runBox(pairs);
   INFO("rebuilds: skin 0 " << r_every << ", default skin " << r_grid);
   CHECK(r_grid < r_every / 4);  // the skin saves most sweeps
   REQUIRE(a.size() == b.size());
@@ -68,17 +68,17 @@ TEST_CASE("20 steps per contact resolve the study's contacts", "[granular]") {
   // peak overlap is within 3 % of the converged value (t_c/1000), for the four study pairs.
   for (double mass : {0.06, 0.18})
     for (bool surface : {false, true}) {
-      const Material b = tennis_ball(mass);
-      const PairParams p0 = combine(b, surface ? rigid_surface() : b, CombineRule::pybullet);
+      const Material b = tennisBall(mass);
+      const PairParams p0 = combine(b, surface ? rigidSurface() : b, CombineRule::PyBullet);
       const double m1 = b.density * 4.0 / 3.0 * std::numbers::pi * 0.027 * 0.027 * 0.027;
       const double r = surface ? 0.027 : 0.0135, m = surface ? m1 : m1 / 2;
-      const double tc = hertz_impact(p0.e_star, r, m, 2.5).duration;
+      const double tc = hertzImpact(p0.e_star, r, m, 2.5).duration;
       auto peak = [&](const PairParams& p, double dt, double v, double* e) {
-        double d = 0, dd = v, f = 0, dmax = 0;  // same update as simulate_normal_collision
+        double d = 0, dd = v, f = 0, dmax = 0;  // same update as simulateNormalCollision
         do {
           dd -= 0.5 * dt * f / m;
           d += dt * dd;
-          f = hertz_normal_force(p, r, m, d, dd);
+          f = hertzNormalForce(p, r, m, d, dd);
           dd -= 0.5 * dt * f / m;
           dmax = std::max(dmax, d);
         } while (d > 0);
@@ -86,8 +86,8 @@ TEST_CASE("20 steps per contact resolve the study's contacts", "[granular]") {
         return dmax;
       };
       PairParams coarse = p0, fine = p0;
-      calibrate_damping(coarse, r, m, tc / 20);
-      calibrate_damping(fine, r, m, tc / 1000);
+      calibrateDamping(coarse, r, m, tc / 20);
+      calibrateDamping(fine, r, m, tc / 1000);
       for (double v : {0.1, 1.0, 2.5}) {
         double e_c = 0, e_f = 0;
         const double dc = peak(coarse, tc / 20, v, &e_c), df = peak(fine, tc / 1000, v, &e_f);

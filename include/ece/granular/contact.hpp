@@ -1,15 +1,16 @@
 // ece/granular/contact.hpp — Hertz normal law, closed-form Hertz figures, COR calibration, dt rule.
 //
 // Usage:
-//   double fn = ece::granular::hertz_normal_force(pair, R, m, delta, delta_dot);
-//   ece::granular::calibrate_damping(pair, R, m, dt);     // sets pair.damping_beta, realised_e
-//   double dt = ece::granular::auto_time_step(pair, mat_a, radius, R, m, v_max);
+//   double fn = ece::granular::hertzNormalForce(pair, R, m, delta, delta_dot);
+//   ece::granular::calibrateDamping(pair, R, m, dt);     // sets pair.damping_beta, realised_e
+//   double dt = ece::granular::autoTimeStep(pair, mat_a, radius, R, m, v_max);
 //
-// Normal force (notes §2.5): F_n = 4/3 E* sqrt(R*) d^{3/2} + gamma_n d', clamped at 0, with
-// gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*), S_n = 2 E* sqrt(R* d). Because gamma_n ~ d^{1/4} the
-// COR does not depend on impact speed, but the closed form beta(e) = -ln e / sqrt(pi^2 + ln^2 e)
-// is wrong with the no-tension clamp (0.37 -> 0.45), so beta is found by bisection on a simulated
-// collision that uses the very same discrete update as World::step (velocity Verlet).
+// Normal force: Hertz, F_n = 4/3 E* sqrt(R*) d^{3/2} + gamma_n d', clamped at 0, with the
+// dashpot gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*), S_n = 2 E* sqrt(R* d). Because
+// gamma_n ~ d^{1/4} the COR does not depend on impact speed, but the closed form
+// beta(e) = -ln e / sqrt(pi^2 + ln^2 e) is wrong with the no-tension clamp (0.37 -> 0.45), so beta
+// is found by bisection on a simulated collision that uses the very same discrete update as
+// World::step (velocity Verlet).
 #pragma once
 
 #include <cmath>
@@ -17,17 +18,17 @@
 #include <stdexcept>
 #include <string>
 
-#include <ece/granular/material.hpp>
+#include "ece/granular/material.hpp"
 
 namespace ece::granular {
 
-/// Elastic Hertz stiffness constant: F = hertz_k * d^{3/2}.
-inline double hertz_k(const PairParams& p, double r_star) {
+/// Elastic Hertz stiffness constant: F = hertzK * d^{3/2}.
+inline double hertzK(const PairParams& p, double r_star) {
   return 4.0 / 3.0 * p.e_star * std::sqrt(r_star);
 }
 
-inline double hertz_normal_force(const PairParams& p, double r_star, double m_star, double delta,
-                                 double delta_dot) {
+inline double hertzNormalForce(const PairParams& p, double r_star, double m_star, double delta,
+                               double delta_dot) {
   if (delta <= 0) return 0.0;
   const double sq = std::sqrt(r_star * delta);
   const double sn = 2.0 * p.e_star * sq;
@@ -36,14 +37,14 @@ inline double hertz_normal_force(const PairParams& p, double r_star, double m_st
   return f > 0 ? f : 0.0;
 }
 
-/// Closed-form elastic Hertz impact (notes §2.5): peak overlap, duration, peak force.
+/// Closed-form elastic Hertz impact: peak overlap, duration, peak force.
 struct HertzImpact {
   double max_overlap = 0.0;
   double duration = 0.0;
   double max_force = 0.0;
 };
 
-inline HertzImpact hertz_impact(double e_star, double r_star, double m_star, double speed) {
+inline HertzImpact hertzImpact(double e_star, double r_star, double m_star, double speed) {
   HertzImpact h;
   h.max_overlap =
       std::pow(15.0 * m_star * speed * speed / (16.0 * e_star * std::sqrt(r_star)), 0.4);
@@ -53,16 +54,16 @@ inline HertzImpact hertz_impact(double e_star, double r_star, double m_star, dou
   return h;
 }
 
-/// Rayleigh wave time of a sphere (notes §2.3): pi R sqrt(rho/G) / (0.1631 nu + 0.8766).
-inline double rayleigh_time(const Material& m, double radius) {
-  return std::numbers::pi * radius * std::sqrt(m.density / shear_modulus(m)) /
+/// Rayleigh wave time of a sphere: pi R sqrt(rho/G) / (0.1631 nu + 0.8766).
+inline double rayleighTime(const Material& m, double radius) {
+  return std::numbers::pi * radius * std::sqrt(m.density / shearModulus(m)) /
          (0.1631 * m.poisson_ratio + 0.8766);
 }
 
 /// One head-on collision of the normal model alone, integrated like World::step; returns the
 /// realised COR (separation speed / approach speed). Also reports the contact duration.
-inline double simulate_normal_collision(const PairParams& p, double r_star, double m_star,
-                                        double dt, double speed, double* duration = nullptr) {
+inline double simulateNormalCollision(const PairParams& p, double r_star, double m_star, double dt,
+                                      double speed, double* duration = nullptr) {
   double delta = 0.0, ddot = speed;  // the contact starts at touch with approach speed `speed`
   int steps = 0;
   const int max_steps = 10'000'000;
@@ -72,7 +73,7 @@ inline double simulate_normal_collision(const PairParams& p, double r_star, doub
   do {
     ddot -= 0.5 * dt * f / m_star;
     delta += dt * ddot;
-    f = hertz_normal_force(p, r_star, m_star, delta, ddot);
+    f = hertzNormalForce(p, r_star, m_star, delta, ddot);
     ddot -= 0.5 * dt * f / m_star;
     ++steps;
   } while (delta > 0 && steps < max_steps);
@@ -81,38 +82,37 @@ inline double simulate_normal_collision(const PairParams& p, double r_star, doub
 }
 
 /// Bisection on beta so the simulated collision at `speed` returns p.restitution.
-inline void calibrate_damping(PairParams& p, double r_star, double m_star, double dt,
-                              double speed = 1.0) {
+inline void calibrateDamping(PairParams& p, double r_star, double m_star, double dt,
+                             double speed = 1.0) {
   if (!(p.restitution > 0 && p.restitution <= 1))
-    throw std::invalid_argument("calibrate_damping: restitution = " +
-                                std::to_string(p.restitution));
+    throw std::invalid_argument("calibrateDamping: restitution = " + std::to_string(p.restitution));
   if (p.restitution >= 1.0) {  // elastic means no dashpot, whatever the O(dt^2) rebound error
     p.damping_beta = 0.0;
-    p.realised_e = simulate_normal_collision(p, r_star, m_star, dt, speed);
+    p.realised_e = simulateNormalCollision(p, r_star, m_star, dt, speed);
     return;
   }
   double lo = 0.0, hi = 4.0;
   PairParams q = p;
   for (int it = 0; it < 60; ++it) {
     q.damping_beta = 0.5 * (lo + hi);
-    const double e = simulate_normal_collision(q, r_star, m_star, dt, speed);
+    const double e = simulateNormalCollision(q, r_star, m_star, dt, speed);
     (e > p.restitution ? lo : hi) = q.damping_beta;
   }
   p.damping_beta = 0.5 * (lo + hi);
-  p.realised_e = simulate_normal_collision(p, r_star, m_star, dt, speed);
+  p.realised_e = simulateNormalCollision(p, r_star, m_star, dt, speed);
 }
 
 /// Textbook (tension-allowing) damping ratio for comparison in docs/tests.
-inline double closed_form_beta(double e) {
+inline double closedFormBeta(double e) {
   const double l = std::log(e);
   return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
 }
 
-/// Notes §2.6 rule: dt = min(0.2 t_Rayleigh, t_c / 50), t_c at the largest expected impact speed.
-inline double auto_time_step(const PairParams& p, const Material& sphere_material, double radius,
-                             double r_star, double m_star, double v_max) {
-  const double tc = hertz_impact(p.e_star, r_star, m_star, v_max).duration;
-  return std::min(0.2 * rayleigh_time(sphere_material, radius), tc / 50.0);
+/// Time-step rule: dt = min(0.2 t_Rayleigh, t_c / 50), t_c at the largest expected impact speed.
+inline double autoTimeStep(const PairParams& p, const Material& sphere_material, double radius,
+                           double r_star, double m_star, double v_max) {
+  const double tc = hertzImpact(p.e_star, r_star, m_star, v_max).duration;
+  return std::min(0.2 * rayleighTime(sphere_material, radius), tc / 50.0);
 }
 
 }  // namespace ece::granular

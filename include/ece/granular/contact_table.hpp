@@ -72,7 +72,7 @@ class ContactTable {
   }
 
   template <class F>
-  void for_each(F&& f) const {
+  void forEach(F&& f) const {
     for (std::size_t h = 0; h < keys_.size(); ++h)
       if (stamps_[h] == generation_) f(keys_[h], states_[h]);
   }

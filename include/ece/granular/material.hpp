@@ -1,8 +1,8 @@
 // ece/granular/material.hpp — per-material DEM parameters and the pair combining rules.
 //
 // Usage:
-//   ece::granular::Material ball = ece::granular::tennis_ball(0.06);   // 60 g, r = 27 mm
-//   auto pair = ece::granular::combine(ball, ball, ece::granular::CombineRule::pybullet);
+//   ece::granular::Material ball = ece::granular::tennisBall(0.06);   // 60 g, r = 27 mm
+//   auto pair = ece::granular::combine(ball, ball, ece::granular::CombineRule::PyBullet);
 //
 // Two rules (docs/granular.md, "Combining rules"):
 //  * physical: Hertz-Mindlin effective moduli, geometric means of e, mu, mu_r, mu_spin.
@@ -34,10 +34,10 @@ struct Material {
   double inertia_factor = 0.4;  ///< kappa = I / (m R^2); 0.4 solid, ~0.55-0.6 tennis ball
 };
 
-enum class CombineRule { physical, pybullet };
+enum class CombineRule { Physical, PyBullet };
 
-inline const char* to_string(CombineRule r) {
-  return r == CombineRule::physical ? "physical" : "pybullet";
+inline const char* toString(CombineRule r) {
+  return r == CombineRule::Physical ? "physical" : "pybullet";
 }
 
 /// Pair parameters; a contact's rolling torque cap is (rolling_mu * R* + rolling_arm) * F_n.
@@ -72,7 +72,7 @@ inline void validate(const Material& m) {
     bad("inertia_factor", m.inertia_factor);
 }
 
-inline double shear_modulus(const Material& m) {
+inline double shearModulus(const Material& m) {
   return m.youngs_modulus / (2 * (1 + m.poisson_ratio));
 }
 
@@ -81,10 +81,10 @@ inline PairParams combine(const Material& a, const Material& b, CombineRule rule
   p.e_star = 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
                     (1 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
   p.g_star =
-      1.0 / ((2 - a.poisson_ratio) / shear_modulus(a) + (2 - b.poisson_ratio) / shear_modulus(b));
+      1.0 / ((2 - a.poisson_ratio) / shearModulus(a) + (2 - b.poisson_ratio) / shearModulus(b));
   p.sqrt_2e = std::sqrt(2.0 * p.e_star);
   p.sqrt_8g = std::sqrt(8.0 * p.g_star);
-  if (rule == CombineRule::physical) {
+  if (rule == CombineRule::Physical) {
     p.restitution = std::sqrt(a.restitution * b.restitution);
     p.friction = std::sqrt(a.friction * b.friction);
     p.rolling_mu = std::sqrt(a.rolling_friction * b.rolling_friction);
@@ -103,9 +103,9 @@ inline PairParams combine(const Material& a, const Material& b, CombineRule rule
 
 /// Tennis-ball-like material of the paper's Table (r = 27 mm); COR linear in mass between
 /// COR(60 g) = 0.72 and COR(180 g) = 0.37 (§7), friction 0.5, Bullet rolling/spinning 0.001.
-inline Material tennis_ball(double mass_kg, double radius = 0.027, double inertia_factor = 0.4) {
+inline Material tennisBall(double mass_kg, double radius = 0.027, double inertia_factor = 0.4) {
   if (!(mass_kg > 0))
-    throw std::invalid_argument("tennis_ball: mass_kg = " + std::to_string(mass_kg));
+    throw std::invalid_argument("tennisBall: mass_kg = " + std::to_string(mass_kg));
   Material m;
   m.name = "tennis_ball_" + std::to_string(static_cast<int>(std::lround(mass_kg * 1000))) + "g";
   m.youngs_modulus = 5e6;
@@ -122,7 +122,7 @@ inline Material tennis_ball(double mass_kg, double radius = 0.027, double inerti
 
 /// End effector of §7: lateral friction 0.5, rolling/spinning 0.001 (Bullet lever arm), COR 0.8.
 /// The table and walls reuse it (the paper does not give theirs).
-inline Material rigid_surface(std::string name = "surface") {
+inline Material rigidSurface(std::string name = "surface") {
   Material m;
   m.name = std::move(name);
   m.youngs_modulus = 1e9;

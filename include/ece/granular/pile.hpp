@@ -2,15 +2,16 @@
 //
 // Usage:
 //   std::mt19937_64 rng(seed);
-//   ece::granular::PileScene s = ece::granular::build_scene(world, {.balls = 15, .layout =
-//   Layout::wall}, ...); ece::granular::build_pile(world, s, spec, rng);   // drop, settle, remove
-//   frame, settle
+//   ece::granular::PileSpec spec{.balls = 15, .layout = ece::granular::Layout::Wall};
+//   ece::granular::PileScene s = ece::granular::buildScene(world, spec, surface_material);
+//   ece::granular::buildPile(world, s, spec, ball_material, rng);  // drop, settle, remove frame,
+//                                                                  // settle
 //
 // Layout in the xy plane: the square frame of side 0.77 N + 11.15 cm (§7) occupies
 // [0, s] x [0, s] on the table z = 0. Walls: `wall` (180 deg) is the box x < 0; `corner90` is
 // x < 0 and y < 0 (the pile sits in the concave corner); `corner270` is the block
 // x < 0 and y < 0 jointly (the pile touches its convex corner at the origin). The hand
-// approaches along +x... see approach_direction().
+// approaches toward the wall or along the corner bisector (PileScene::approach).
 #pragma once
 
 #include <cmath>
@@ -19,21 +20,21 @@
 #include <string>
 #include <vector>
 
-#include <ece/granular/world.hpp>
+#include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-enum class Layout { free, wall, corner270, corner90 };
+enum class Layout { Free, Wall, Corner270, Corner90 };
 
-inline const char* to_string(Layout l) {
+inline const char* toString(Layout l) {
   switch (l) {
-    case Layout::free:
+    case Layout::Free:
       return "none";
-    case Layout::wall:
+    case Layout::Wall:
       return "wall180";
-    case Layout::corner270:
+    case Layout::Corner270:
       return "corner270";
-    case Layout::corner90:
+    case Layout::Corner90:
       return "corner90";
   }
   return "?";
@@ -42,7 +43,7 @@ inline const char* to_string(Layout l) {
 struct PileSpec {
   int balls = 15;
   double radius = 0.027;
-  Layout layout = Layout::free;
+  Layout layout = Layout::Free;
   bool diagonal_approach = false;  ///< approach along the corner bisector direction (H3)
   double frame_height = 0.3;
   double settle_speed = 0.01;  ///< settled when every ball is slower than this [m/s]
@@ -50,7 +51,7 @@ struct PileSpec {
 };
 
 /// §7 frame side in metres for N objects: (0.77 N + 11.15) cm.
-inline double frame_side(int n) {
+inline double frameSide(int n) {
   return (0.77 * n + 11.15) / 100.0;
 }
 
@@ -64,44 +65,44 @@ struct PileScene {
   double settle_time_1 = 0.0, settle_time_2 = 0.0;
 };
 
-inline PileScene build_scene(World& w, const PileSpec& spec, int surface_material) {
+inline PileScene buildScene(World& w, const PileSpec& spec, int surface_material) {
   if (spec.balls < 1) throw std::invalid_argument("pile: balls = " + std::to_string(spec.balls));
   PileScene s;
-  s.side = frame_side(spec.balls);
+  s.side = frameSide(spec.balls);
   const double L = s.side, t = 0.01, H = spec.frame_height;
   s.center = Vec3(L / 2, L / 2, 0);
-  s.table = w.add_half_space(Vec3::Zero(), Vec3::UnitZ(), surface_material, "table");
+  s.table = w.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), surface_material, "table");
   const Mat3 I = Mat3::Identity();
-  s.frame.push_back(w.add_box(Vec3(-t / 2, L / 2, H / 2), I, Vec3(t / 2, L / 2 + t, H / 2),
-                              surface_material, false, "frame_x0"));
-  s.frame.push_back(w.add_box(Vec3(L + t / 2, L / 2, H / 2), I, Vec3(t / 2, L / 2 + t, H / 2),
-                              surface_material, false, "frame_x1"));
-  s.frame.push_back(w.add_box(Vec3(L / 2, -t / 2, H / 2), I, Vec3(L / 2 + t, t / 2, H / 2),
-                              surface_material, false, "frame_y0"));
-  s.frame.push_back(w.add_box(Vec3(L / 2, L + t / 2, H / 2), I, Vec3(L / 2 + t, t / 2, H / 2),
-                              surface_material, false, "frame_y1"));
+  s.frame.push_back(w.addBox(Vec3(-t / 2, L / 2, H / 2), I, Vec3(t / 2, L / 2 + t, H / 2),
+                             surface_material, false, "frame_x0"));
+  s.frame.push_back(w.addBox(Vec3(L + t / 2, L / 2, H / 2), I, Vec3(t / 2, L / 2 + t, H / 2),
+                             surface_material, false, "frame_x1"));
+  s.frame.push_back(w.addBox(Vec3(L / 2, -t / 2, H / 2), I, Vec3(L / 2 + t, t / 2, H / 2),
+                             surface_material, false, "frame_y0"));
+  s.frame.push_back(w.addBox(Vec3(L / 2, L + t / 2, H / 2), I, Vec3(L / 2 + t, t / 2, H / 2),
+                             surface_material, false, "frame_y1"));
   const double B = 1.0, T = 0.1, WH = 0.2;  // wall extent, thickness, height
   switch (spec.layout) {
-    case Layout::free:
+    case Layout::Free:
       break;
-    case Layout::wall:
-      s.walls.push_back(w.add_box(Vec3(-T / 2, L / 2, WH / 2), I, Vec3(T / 2, B, WH / 2),
-                                  surface_material, false, "wall"));
+    case Layout::Wall:
+      s.walls.push_back(w.addBox(Vec3(-T / 2, L / 2, WH / 2), I, Vec3(T / 2, B, WH / 2),
+                                 surface_material, false, "wall"));
       break;
-    case Layout::corner90:
-      s.walls.push_back(w.add_box(Vec3(-T / 2, B / 2 - T, WH / 2), I, Vec3(T / 2, B / 2, WH / 2),
-                                  surface_material, false, "wall_x"));
-      s.walls.push_back(w.add_box(Vec3(B / 2 - T, -T / 2, WH / 2), I, Vec3(B / 2, T / 2, WH / 2),
-                                  surface_material, false, "wall_y"));
+    case Layout::Corner90:
+      s.walls.push_back(w.addBox(Vec3(-T / 2, B / 2 - T, WH / 2), I, Vec3(T / 2, B / 2, WH / 2),
+                                 surface_material, false, "wall_x"));
+      s.walls.push_back(w.addBox(Vec3(B / 2 - T, -T / 2, WH / 2), I, Vec3(B / 2, T / 2, WH / 2),
+                                 surface_material, false, "wall_y"));
       break;
-    case Layout::corner270:
-      s.walls.push_back(w.add_box(Vec3(-B / 2, -B / 2, WH / 2), I, Vec3(B / 2, B / 2, WH / 2),
-                                  surface_material, false, "block"));
+    case Layout::Corner270:
+      s.walls.push_back(w.addBox(Vec3(-B / 2, -B / 2, WH / 2), I, Vec3(B / 2, B / 2, WH / 2),
+                                 surface_material, false, "block"));
       break;
   }
   // The hand pushes toward the wall (180 deg) or along the corner bisector into the corner.
   const bool diag =
-      spec.layout == Layout::corner90 || spec.layout == Layout::corner270 || spec.diagonal_approach;
+      spec.layout == Layout::Corner90 || spec.layout == Layout::Corner270 || spec.diagonal_approach;
   s.approach = diag ? Vec3(-1, -1, 0).normalized() : Vec3(-1, 0, 0);
   return s;
 }
@@ -112,7 +113,7 @@ inline double settle(World& w, const PileSpec& spec) {
   const long check = std::max(1L, std::lround(0.01 / w.dt()));
   for (long k = 0;; ++k) {
     w.step();
-    if (k % check == 0 && w.time() - t0 > 0.3 && w.max_speed() < spec.settle_speed) break;
+    if (k % check == 0 && w.time() - t0 > 0.3 && w.maxSpeed() < spec.settle_speed) break;
     if (w.time() - t0 > spec.max_settle) break;
   }
   return w.time() - t0;
@@ -120,7 +121,7 @@ inline double settle(World& w, const PileSpec& spec) {
 
 /// Random non-overlapping start positions inside the frame, stacked in a column (§7: "dropping
 /// the objects into a cube-like frame"); all draws come from `rng`.
-inline std::vector<Vec3> drop_positions(const PileSpec& spec, double side, std::mt19937_64& rng) {
+inline std::vector<Vec3> dropPositions(const PileSpec& spec, double side, std::mt19937_64& rng) {
   const double r = spec.radius, gap = 0.002;
   if (side < 2 * r + 2 * gap) throw std::invalid_argument("pile: frame smaller than a ball");
   std::uniform_real_distribution<double> u(r + gap, side - r - gap);
@@ -145,12 +146,12 @@ inline std::vector<Vec3> drop_positions(const PileSpec& spec, double side, std::
 }
 
 /// Drops the balls, settles, removes the frame, settles again (§7 protocol).
-inline void build_pile(World& w, PileScene& scene, const PileSpec& spec, int ball_material,
-                       std::mt19937_64& rng) {
-  for (const Vec3& x : drop_positions(spec, scene.side, rng))
-    w.add_sphere(x, spec.radius, ball_material);
+inline void buildPile(World& w, PileScene& scene, const PileSpec& spec, int ballMaterial,
+                      std::mt19937_64& rng) {
+  for (const Vec3& x : dropPositions(spec, scene.side, rng))
+    w.addGrain(x, spec.radius, ballMaterial);
   scene.settle_time_1 = settle(w, spec);
-  for (int f : scene.frame) w.set_enabled(f, false);
+  for (int f : scene.frame) w.setEnabled(f, false);
   scene.settle_time_2 = settle(w, spec);
 }
 

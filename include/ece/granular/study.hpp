@@ -1,16 +1,16 @@
 // ece/granular/study.hpp — the three hypotheses of §7 as sets of trial conditions, run in parallel.
 //
 // Usage:
-//   auto study = ece::granular::make_study("h1");                 // conditions of Hypothesis 1
-//   auto out = ece::granular::run_study(study, 50, seed, threads, progress);
-//   // out.results[condition][trial]; out.summary(...) via stats
+//   auto study = ece::granular::makeStudy("h1");                 // conditions of Hypothesis 1
+//   auto out = ece::granular::runStudy(study, 50, seed, threads, progress);
+//   // out.results[condition][trial]; statistics and the result document: study_report.hpp
 //
 // H1: roll success of free piles of N in {1, 5, 10, 14, 15} 180 g balls (Spearman, logistic fit).
 // H2: grasp success (exactly one ball) of 18 light / heavy balls beside a wall, pile- versus
 //     object-centred approach (Fisher's exact test, one-sided).
 // H3: grasp success (at least one ball) of 18 light balls with no wall, 270, 180, 90 deg corners
 //     (Spearman against the constraint order).
-// Trial seeds come from mix_seed(seed, condition, trial) only, so results do not depend on the
+// Trial seeds come from mixSeed(seed, condition, trial) only, so results do not depend on the
 // number of threads.
 #pragma once
 
@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include <ece/granular/trial.hpp>
+#include "ece/granular/trial.hpp"
 
 namespace ece::granular {
 
@@ -35,47 +35,49 @@ struct Condition {
   int seed_index = -1;  ///< condition index used for trial seeds (-1: its position in the study)
 };
 
-enum class Metric { roll, grasp_any, grasp_single };
+enum class Metric { Roll, GraspAny, GraspSingle };
 
-inline const char* to_string(Metric m) {
-  return m == Metric::roll        ? "roll_success"
-         : m == Metric::grasp_any ? "grasp_success_any"
-                                  : "grasp_success_single";
+inline const char* toString(Metric m) {
+  return m == Metric::Roll       ? "roll_success"
+         : m == Metric::GraspAny ? "grasp_success_any"
+                                 : "grasp_success_single";
 }
 
 struct Study {
   std::string name;
-  Metric metric = Metric::roll;
+  Metric metric = Metric::Roll;
   std::vector<Condition> conditions;
+  TrialConfig base;  ///< the configuration every condition starts from
 };
 
 inline bool success(const TrialResult& r, Metric m) {
   switch (m) {
-    case Metric::roll:
+    case Metric::Roll:
       return r.roll_success;
-    case Metric::grasp_any:
+    case Metric::GraspAny:
       return r.grasped >= 1;
-    case Metric::grasp_single:
+    case Metric::GraspSingle:
       return r.grasped == 1;
   }
   return false;
 }
 
-inline Study make_study(const std::string& name, const TrialConfig& base = {},
-                        const std::vector<int>& h1_balls = {1, 5, 10, 14, 15}) {
+inline Study makeStudy(const std::string& name, const TrialConfig& base = {},
+                       const std::vector<int>& h1_balls = {1, 5, 10, 14, 15}) {
   Study s;
   s.name = name;
+  s.base = base;
   if (name == "h1") {
-    s.metric = Metric::roll;
+    s.metric = Metric::Roll;
     for (int n : h1_balls) {
       Condition c{"N=" + std::to_string(n), static_cast<double>(n), base};
       c.config.balls = n;
       c.config.ball_mass = 0.18;
-      c.config.layout = Layout::free;
+      c.config.layout = Layout::Free;
       s.conditions.push_back(c);
     }
   } else if (name == "h2") {
-    s.metric = Metric::grasp_single;
+    s.metric = Metric::GraspSingle;
     for (double mass : {0.06, 0.18})
       for (bool obj : {false, true}) {
         Condition c{std::string(mass < 0.1 ? "light" : "heavy") +
@@ -83,19 +85,19 @@ inline Study make_study(const std::string& name, const TrialConfig& base = {},
                     obj ? 1.0 : 0.0, base};
         c.config.balls = 18;
         c.config.ball_mass = mass;
-        c.config.layout = Layout::wall;
+        c.config.layout = Layout::Wall;
         c.config.object_centred = obj;
         s.conditions.push_back(c);
       }
   } else if (name == "h3") {
-    s.metric = Metric::grasp_any;
-    const Layout ls[] = {Layout::free, Layout::corner270, Layout::wall, Layout::corner90};
+    s.metric = Metric::GraspAny;
+    const Layout ls[] = {Layout::Free, Layout::Corner270, Layout::Wall, Layout::Corner90};
     for (int k = 0; k < 4; ++k) {
-      Condition c{to_string(ls[k]), static_cast<double>(k), base};
+      Condition c{toString(ls[k]), static_cast<double>(k), base};
       c.config.balls = 18;
       c.config.ball_mass = 0.06;
       c.config.layout = ls[k];
-      c.config.diagonal_approach = (ls[k] == Layout::free);  // along the bisector like the corners
+      c.config.diagonal_approach = (ls[k] == Layout::Free);  // along the bisector like the corners
       s.conditions.push_back(c);
     }
   } else {
@@ -109,16 +111,22 @@ inline Study make_study(const std::string& name, const TrialConfig& base = {},
 struct StudyOutput {
   std::vector<std::vector<TrialResult>> results;  ///< [condition][trial]
   double wall_seconds = 0.0;
+  std::uint64_t seed = 0;  ///< study seed the trial seeds came from
+  int trials = 0;          ///< per condition
+  int threads = 0;
 };
 
 /// Runs every (condition, trial) job on `threads` std::threads; `progress(done, total)` is called
 /// from worker threads under a mutex. Positions are kept for trial 0 of each condition.
-inline StudyOutput run_study(const Study& s, int trials, std::uint64_t seed, int threads,
-                             const std::function<void(int, int)>& progress = {}) {
-  if (trials < 1) throw std::invalid_argument("run_study: trials = " + std::to_string(trials));
-  if (threads < 1) throw std::invalid_argument("run_study: threads = " + std::to_string(threads));
+inline StudyOutput runStudy(const Study& s, int trials, std::uint64_t seed, int threads,
+                            const std::function<void(int, int)>& progress = {}) {
+  if (trials < 1) throw std::invalid_argument("runStudy: trials = " + std::to_string(trials));
+  if (threads < 1) throw std::invalid_argument("runStudy: threads = " + std::to_string(threads));
   const auto t0 = std::chrono::steady_clock::now();
   StudyOutput out;
+  out.seed = seed;
+  out.trials = trials;
+  out.threads = threads;
   const int nc = static_cast<int>(s.conditions.size());
   out.results.assign(static_cast<std::size_t>(nc),
                      std::vector<TrialResult>(static_cast<std::size_t>(trials)));
@@ -136,8 +144,8 @@ inline StudyOutput run_study(const Study& s, int trials, std::uint64_t seed, int
         TrialConfig cfg = s.conditions[static_cast<std::size_t>(c)].config;
         cfg.keep_positions = (t == 0);
         const int si = s.conditions[static_cast<std::size_t>(c)].seed_index;
-        auto r = run_trial(cfg, mix_seed(seed, static_cast<std::uint64_t>(si >= 0 ? si : c),
-                                         static_cast<std::uint64_t>(t)));
+        auto r = runTrial(cfg, mixSeed(seed, static_cast<std::uint64_t>(si >= 0 ? si : c),
+                                       static_cast<std::uint64_t>(t)));
         std::lock_guard<std::mutex> lock(mu);
         out.results[static_cast<std::size_t>(c)][static_cast<std::size_t>(t)] = std::move(r);
         ++done;

@@ -1,20 +1,20 @@
-// ece/granular/world.hpp — rigid-sphere DEM world: spheres, static/kinematic half-spaces and boxes.
+// ece/granular/world.hpp — rigid-sphere DEM world: grains, static/kinematic half-spaces and boxes.
 //
 // Usage:
-//   ece::granular::World w({.rule = ece::granular::CombineRule::pybullet});
-//   int ball = w.add_material(ece::granular::tennis_ball(0.18));
-//   int wood = w.add_material(ece::granular::rigid_surface("table"));
-//   w.add_half_space({0, 0, 0}, {0, 0, 1}, wood);               // table z >= 0 is free space
-//   w.add_sphere({0, 0, 0.1}, 0.027, ball);
-//   w.finalize();                                               // pair table, dt, COR calibration
-//   w.advance(1.0);                                             // simulate one second
+//   ece::granular::World w({.rule = ece::granular::CombineRule::PyBullet});
+//   int ball = w.addMaterial(ece::granular::tennisBall(0.18));
+//   int wood = w.addMaterial(ece::granular::rigidSurface("table"));
+//   w.addHalfSpace({0, 0, 0}, {0, 0, 1}, wood);  // table z >= 0 is free space
+//   w.addGrain({0, 0, 0.1}, 0.027, ball);
+//   w.finalize();                                // pair table, dt, COR calibration
+//   w.advance(1.0);                              // simulate one second
 //
 // Model (docs/granular.md): Hertz normal force with calibrated damping (contact.hpp), Mindlin
 // tangential spring with history capped by Coulomb friction, rolling and spinning springs with
 // sliders (EPSD/SDS form), velocity Verlet. Contact history lives in two generation-stamped
 // hash tables (contact_table.hpp). Broad phase: a Verlet neighbour list (pairs closer than
-// r_i + r_j + skin), rebuilt only when some sphere moved more than skin/2 since the last build,
-// by all pairs or, above options.grid_threshold spheres, a uniform cell grid; the list is kept
+// r_i + r_j + skin), rebuilt only when some grain moved more than skin/2 since the last build,
+// by all pairs or, above options.grid_threshold grains, a uniform cell grid; the list is kept
 // in (i, j) order, so forces sum in the same order as an all-pairs sweep. Bodies are culled by
 // their world bounding box. Steps allocate nothing once the world is finalised (the list may
 // grow on a rebuild).
@@ -25,18 +25,21 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include <ece/granular/contact.hpp>
-#include <ece/granular/contact_table.hpp>
-#include <ece/granular/material.hpp>
+#include "ece/geometry/shapes.hpp"
+#include "ece/granular/contact.hpp"
+#include "ece/granular/contact_table.hpp"
+#include "ece/granular/material.hpp"
 
 namespace ece::granular {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
+using geometry::Mat3;
+using geometry::Vec3;
 
-struct Sphere {
+/// One grain: a rigid sphere with its dynamic state (geometry::Sphere is only the shape).
+struct Grain {
   Vec3 x = Vec3::Zero();  ///< centre
   Vec3 v = Vec3::Zero();  ///< linear velocity
   Vec3 w = Vec3::Zero();  ///< angular velocity
@@ -46,12 +49,12 @@ struct Sphere {
   int material = 0;
 };
 
-enum class BodyKind { half_space, box };
+enum class BodyKind { HalfSpace, Box };
 
 /// A static or kinematic body. Half-space: solid where (x - center) . normal < 0.
 /// Box: solid |R^T (x - center)| <= half_extents componentwise.
 struct Body {
-  BodyKind kind = BodyKind::box;
+  BodyKind kind = BodyKind::Box;
   int material = 0;
   bool enabled = true;
   bool kinematic = false;
@@ -67,9 +70,9 @@ struct Body {
 };
 
 struct WorldOptions {
-  CombineRule rule = CombineRule::physical;
+  CombineRule rule = CombineRule::Physical;
   Vec3 gravity = Vec3(0, 0, -9.81);
-  double dt = 0.0;                  ///< 0: notes §2.6 rule dt = min(0.2 t_R, t_c / 50)
+  double dt = 0.0;                  ///< 0: dt = min(0.2 t_Rayleigh, t_c / 50) (autoTimeStep)
   double max_impact_speed = 2.5;    ///< for the dt rule [m/s]
   double calibration_speed = 1.0;   ///< impact speed of the COR calibration collision [m/s]
   double rolling_damping = 0.3;     ///< rolling/spinning dashpot as a fraction of critical
@@ -77,7 +80,7 @@ struct WorldOptions {
   /// Bullet-style velocity damping: v *= (1 - d)^dt each step (PyBullet default 0.04).
   double linear_damping = 0.0;
   double angular_damping = 0.0;
-  int grid_threshold = 100;    ///< build the neighbour list by a cell grid above this many spheres
+  int grid_threshold = 100;    ///< build the neighbour list by a cell grid above this many grains
   double neighbor_skin = 0.2;  ///< Verlet skin as a fraction of the largest sphere radius
 };
 
@@ -85,16 +88,16 @@ class World {
  public:
   explicit World(WorldOptions options = {}) : opt_(std::move(options)) {}
 
-  int add_material(const Material& m);
-  int add_sphere(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero(),
-                 const Vec3& w = Vec3::Zero());
-  int add_half_space(const Vec3& point, const Vec3& normal, int material, std::string name = {});
-  int add_box(const Vec3& center, const Mat3& rotation, const Vec3& half_extents, int material,
-              bool kinematic = false, std::string name = {});
+  int addMaterial(const Material& m);
+  int addGrain(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero(),
+               const Vec3& w = Vec3::Zero());
+  int addHalfSpace(const Vec3& point, const Vec3& normal, int material, std::string name = {});
+  int addBox(const Vec3& center, const Mat3& rotation, const Vec3& half_extents, int material,
+             bool kinematic = false, std::string name = {});
   /// Pose and velocity of a kinematic body for the next step.
-  void set_kinematic_state(int body, const Vec3& center, const Mat3& rotation, const Vec3& velocity,
-                           const Vec3& angular_velocity);
-  void set_enabled(int body, bool enabled) {
+  void setKinematicState(int body, const Vec3& center, const Mat3& rotation, const Vec3& velocity,
+                         const Vec3& angular_velocity);
+  void setEnabled(int body, bool enabled) {
     bodies_.at(static_cast<std::size_t>(body)).enabled = enabled;
   }
 
@@ -108,43 +111,46 @@ class World {
   double time() const { return time_; }
   long steps() const { return steps_; }
   const WorldOptions& options() const { return opt_; }
-  std::vector<Sphere>& spheres() { return spheres_; }
-  const std::vector<Sphere>& spheres() const { return spheres_; }
+  std::vector<Grain>& grains() { return grains_; }
+  const std::vector<Grain>& grains() const { return grains_; }
   Body& body(int i) { return bodies_.at(static_cast<std::size_t>(i)); }
   const Body& body(int i) const { return bodies_.at(static_cast<std::size_t>(i)); }
-  int body_count() const { return static_cast<int>(bodies_.size()); }
+  int bodyCount() const { return static_cast<int>(bodies_.size()); }
   const Material& material(int i) const { return materials_.at(static_cast<std::size_t>(i)); }
-  int material_count() const { return static_cast<int>(materials_.size()); }
+  int materialCount() const { return static_cast<int>(materials_.size()); }
   const PairParams& pair(int a, int b) const {
     return pairs_.at(static_cast<std::size_t>(a * static_cast<int>(materials_.size()) + b));
   }
   /// Pairs that carry a sphere and were calibrated, as (material a, material b).
-  const std::vector<std::pair<int, int>>& calibrated_pairs() const { return calibrated_; }
+  const std::vector<std::pair<int, int>>& calibratedPairs() const { return calibrated_; }
 
-  double kinetic_energy() const;
-  double max_speed() const;
-  std::size_t contact_count() const { return prev_.size(); }
-  long new_contacts() const { return new_contacts_; }   ///< contacts begun since construction
-  long neighbor_rebuilds() const { return rebuilds_; }  ///< Verlet list builds so far
+  double kineticEnergy() const;
+  double maxSpeed() const;
+  std::size_t contactCount() const { return prev_.size(); }
+  long newContacts() const { return new_contacts_; }   ///< contacts begun since construction
+  long neighborRebuilds() const { return rebuilds_; }  ///< Verlet list builds so far
 
  private:
   void resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
                const Vec3& w_other, double r_star, int j, const PairParams& p, std::uint64_t key,
                Vec3& force, Vec3& torque_i, Vec3& couple);
-  void sphere_sphere(int i, int j);
-  void sphere_body(int i, int b);
-  void compute_forces();
-  void grow_tables(std::size_t capacity);
-  void all_pairs();
-  void grid_pairs();
-  bool neighbors_stale() const;
-  void build_neighbors();
+  ContactState& contactState(int i, int j, std::uint64_t key);
+  void rollAndSpin(ContactState& st, const PairParams& p, const Vec3& n, const Vec3& w_rel,
+                   double r_star, double fn, double sq, double q4, Vec3& couple) const;
+  void grainGrain(int i, int j);
+  void grainBody(int i, int b);
+  void computeForces();
+  void growTables(std::size_t capacity);
+  void allPairs();
+  void gridPairs();
+  bool neighborsStale() const;
+  void buildNeighbors();
 
   WorldOptions opt_;
   std::vector<Material> materials_;
   std::vector<PairParams> pairs_;
   std::vector<std::pair<int, int>> calibrated_;
-  std::vector<Sphere> spheres_;
+  std::vector<Grain> grains_;
   std::vector<Body> bodies_;
   std::vector<Vec3> force_, torque_;
   ContactTable prev_, cur_;
@@ -154,7 +160,7 @@ class World {
   std::vector<Vec3> x_ref_;
   double skin_ = 0.0;
   long rebuilds_ = 0;
-  std::vector<Vec3> body_lo_, body_hi_;  // world bounding boxes of the bodies, this step
+  std::vector<geometry::Aabb> body_box_;  // world bounding boxes of the bodies, this step
   bool finalized_ = false;
   bool forces_valid_ = false;
   double dt_ = 0.0, time_ = 0.0;
@@ -164,5 +170,7 @@ class World {
 
 }  // namespace ece::granular
 
-#include <ece/granular/detail/neighbors_impl.hpp>
-#include <ece/granular/detail/world_impl.hpp>
+#include "ece/granular/detail/neighbors_impl.hpp"
+#include "ece/granular/detail/world_contact.hpp"
+#include "ece/granular/detail/world_setup.hpp"
+#include "ece/granular/detail/world_step.hpp"

@@ -164,6 +164,15 @@ class Canvas {
       << "\" font-family=\"sans-serif\" fill=\"" << color << "\">" << escape(t) << "</text>";
     body_.push_back(o.str());
   }
+  /// Text at a pixel position with an SVG text-anchor ("start", "middle" or "end").
+  void textAnchored(const Vec2& p, const std::string& t, const std::string& anchor,
+                    double size_px = 11.0, const std::string& color = "#222") {
+    std::ostringstream o;
+    o << "<text x=\"" << num(p.x()) << "\" y=\"" << num(p.y()) << "\" font-size=\"" << num(size_px)
+      << "\" font-family=\"sans-serif\" text-anchor=\"" << anchor << "\" fill=\"" << color << "\">"
+      << escape(t) << "</text>";
+    body_.push_back(o.str());
+  }
   /// Raw SVG element, in pixel coordinates.
   void raw(std::string element) { body_.push_back(std::move(element)); }
 
@@ -245,6 +254,33 @@ inline std::string document(std::span<const Canvas> panels, const std::string& c
     o << "<text x=\"10\" y=\"" << Canvas::num(h + 20 + 14)
       << "\" font-size=\"12\" font-family=\"sans-serif\">" << Canvas::escape(caption)
       << "</text>\n";
+  o << "</svg>\n";
+  return o.str();
+}
+
+/// A complete SVG document with the panels in rows of `columns`, left to right, top to bottom.
+inline std::string documentGrid(std::span<const Canvas> panels, std::size_t columns) {
+  columns = std::max<std::size_t>(columns, 1);
+  std::vector<double> col_w(columns, 0.0), row_h((panels.size() + columns - 1) / columns, 0.0);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    col_w[i % columns] = std::max(col_w[i % columns], panels[i].width());
+    row_h[i / columns] = std::max(row_h[i / columns], panels[i].height());
+  }
+  double w = 10, h = 10;
+  for (double c : col_w) w += c + 10;
+  for (double r : row_h) h += r + 10;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Canvas::num(w) << "\" height=\""
+    << Canvas::num(h) << "\">\n";
+  double y = 10;
+  for (std::size_t r = 0; r < row_h.size(); ++r) {
+    double x = 10;
+    for (std::size_t c = 0; c < columns && r * columns + c < panels.size(); ++c) {
+      o << panels[r * columns + c].render(x, y);
+      x += col_w[c] + 10;
+    }
+    y += row_h[r] + 10;
+  }
   o << "</svg>\n";
   return o.str();
 }

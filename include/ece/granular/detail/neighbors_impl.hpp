@@ -10,49 +10,49 @@
 #include <cmath>
 #include <limits>
 
-#include <ece/granular/world.hpp>
+#include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-inline bool World::neighbors_stale() const {
-  if (x_ref_.size() != spheres_.size()) return true;
+inline bool World::neighborsStale() const {
+  if (x_ref_.size() != grains_.size()) return true;
   const double lim2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < spheres_.size(); ++i)
-    if ((spheres_[i].x - x_ref_[i]).squaredNorm() > lim2) return true;
+  for (std::size_t i = 0; i < grains_.size(); ++i)
+    if ((grains_[i].x - x_ref_[i]).squaredNorm() > lim2) return true;
   return false;
 }
 
-inline void World::build_neighbors() {
+inline void World::buildNeighbors() {
   double rmax = 0;
-  for (const Sphere& s : spheres_) rmax = std::max(rmax, s.radius);
+  for (const Grain& s : grains_) rmax = std::max(rmax, s.radius);
   skin_ = opt_.neighbor_skin * rmax;
-  x_ref_.resize(spheres_.size());
-  for (std::size_t i = 0; i < spheres_.size(); ++i) x_ref_[i] = spheres_[i].x;
+  x_ref_.resize(grains_.size());
+  for (std::size_t i = 0; i < grains_.size(); ++i) x_ref_[i] = grains_[i].x;
   nbr_.clear();
   ++rebuilds_;
-  if (static_cast<int>(spheres_.size()) > opt_.grid_threshold)
-    grid_pairs();
+  if (static_cast<int>(grains_.size()) > opt_.grid_threshold)
+    gridPairs();
   else
-    all_pairs();
+    allPairs();
 }
 
-inline void World::all_pairs() {
-  const int n = static_cast<int>(spheres_.size());
+inline void World::allPairs() {
+  const int n = static_cast<int>(grains_.size());
   for (int i = 0; i < n; ++i) {
-    const Sphere& si = spheres_[static_cast<std::size_t>(i)];
+    const Grain& si = grains_[static_cast<std::size_t>(i)];
     for (int j = i + 1; j < n; ++j) {
-      const Sphere& sj = spheres_[static_cast<std::size_t>(j)];
+      const Grain& sj = grains_[static_cast<std::size_t>(j)];
       const double reach = si.radius + sj.radius + skin_;
       if ((sj.x - si.x).squaredNorm() < reach * reach) nbr_.emplace_back(i, j);
     }
   }
 }
 
-inline void World::grid_pairs() {
-  const int n = static_cast<int>(spheres_.size());
+inline void World::gridPairs() {
+  const int n = static_cast<int>(grains_.size());
   double rmax = 0;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Sphere& s : spheres_) {
+  for (const Grain& s : grains_) {
     rmax = std::max(rmax, s.radius);
     lo = lo.cwiseMin(s.x);
     hi = hi.cwiseMax(s.x);
@@ -77,7 +77,7 @@ inline void World::grid_pairs() {
     return std::min(dm[k] - 1, static_cast<int>((x[k] - lo[k]) / h));
   };
   for (int i = 0; i < n; ++i) {
-    const Vec3& x = spheres_[static_cast<std::size_t>(i)].x;
+    const Vec3& x = grains_[static_cast<std::size_t>(i)].x;
     const int c = (coord(x, 2) * dm[1] + coord(x, 1)) * dm[0] + coord(x, 0);
     sphere_cell_[static_cast<std::size_t>(i)] = c;
     ++cell_start_[static_cast<std::size_t>(c + 1)];
@@ -92,7 +92,7 @@ inline void World::grid_pairs() {
     cell_start_[static_cast<std::size_t>(c)] = cell_start_[static_cast<std::size_t>(c - 1)];
   cell_start_[0] = 0;
   for (int i = 0; i < n; ++i) {
-    const Sphere& si = spheres_[static_cast<std::size_t>(i)];
+    const Grain& si = grains_[static_cast<std::size_t>(i)];
     const std::size_t first = nbr_.size();
     const int cx = coord(si.x, 0), cy = coord(si.x, 1), cz = coord(si.x, 2);
     for (int z = std::max(0, cz - 1); z <= std::min(dm[2] - 1, cz + 1); ++z)
@@ -103,7 +103,7 @@ inline void World::grid_pairs() {
                k < cell_start_[static_cast<std::size_t>(c + 1)]; ++k) {
             const int j = cell_items_[static_cast<std::size_t>(k)];
             if (j <= i) continue;
-            const Sphere& sj = spheres_[static_cast<std::size_t>(j)];
+            const Grain& sj = grains_[static_cast<std::size_t>(j)];
             const double reach = si.radius + sj.radius + skin_;
             if ((sj.x - si.x).squaredNorm() < reach * reach) nbr_.emplace_back(i, j);
           }
