@@ -20,7 +20,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 
 # ---------------------------------------------------------------------------
-# The header-only library. Every public header is in the FILE_SET, and
+# The header-only library (ece::ece). Every public header is in the FILE_SET, and
 # VERIFY_INTERFACE_HEADER_SETS compiles each one on its own (target
 # all_verify_interface_header_sets), so a header that forgets an include fails.
 add_library(ece INTERFACE)
@@ -29,7 +29,7 @@ target_compile_features(ece INTERFACE cxx_std_20)
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(ece INTERFACE Eigen3::Eigen nanoflann::nanoflann nlohmann_json::nlohmann_json)
 file(GLOB_RECURSE ECE_PUBLIC_HEADERS CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/include/ece/*.hpp")
+     "${CMAKE_CURRENT_SOURCE_DIR}/include/ece/*.hpp" "${CMAKE_CURRENT_SOURCE_DIR}/include/ece/*.hxx")
 target_sources(ece INTERFACE FILE_SET HEADERS BASE_DIRS include FILES ${ECE_PUBLIC_HEADERS})
 set_target_properties(ece PROPERTIES VERIFY_INTERFACE_HEADER_SETS ON)
 
@@ -59,6 +59,9 @@ include(cmake/EcePeers.cmake)
 
 set(ECE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The compiled application layer (ece::app): src/.
+add_subdirectory(src)
+
 if(ECE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -71,8 +74,10 @@ if(ECE_BUILD_BENCH)
 endif()
 
 # ---------------------------------------------------------------------------
-# Install and export: find_package(ece) -> ece::ece
-install(TARGETS ece EXPORT eceTargets FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Install and export: find_package(ece) -> ece::ece (header-only) and ece::app (compiled)
+install(TARGETS ece ece_app EXPORT eceTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT eceTargets NAMESPACE ece:: DESTINATION ${CMAKE_INSTALL_DATADIR}/ece/cmake)
 configure_package_config_file(cmake/eceConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/eceConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/ece/cmake)

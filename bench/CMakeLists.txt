@@ -3,7 +3,7 @@
 function(ece_add_bench name)
   cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
   add_executable(bench_${name} ${B_UNPARSED_ARGUMENTS})
-  target_link_libraries(bench_${name} PRIVATE ece::ece ece_warnings ${B_LIBS})
+  target_link_libraries(bench_${name} PRIVATE ece::app ece_warnings ${B_LIBS})
   target_compile_definitions(bench_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
 endfunction()
 

@@ -41,9 +41,9 @@
 #include <string>
 #include <vector>
 
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
-#include "ece/planning/solve_problem.hpp"
 #include "ece/sensing/contact_detector.hpp"
 
 namespace ob = ompl::base;
@@ -256,12 +256,12 @@ RunResult runChild(const std::string& problem, const std::string& planner, unsig
   auto p = ece::io::loadProblem(problemPath(problem));
   if (unreachable) p.goal.tolerance = -1.0;  // no tool error is <= -1: run every iteration
   if (planner == "ece_rrt") {
-    ece::planning::SolveOptions o;
+    ece::app::SolveOptions o;
     o.planner = "rrt";
     o.seed = seed;
     o.time_limit = time_limit;
     o.max_iterations = max_iterations;
-    const auto s = ece::planning::solveProblem(p, o);
+    const auto s = ece::app::solveProblem(p, o);
     RunResult r;
     r.status = static_cast<int>(s.status);
     r.solved = s.status == ece::planning::PlannerStatus::EXACT_SOLUTION;

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/solve_problem.hpp"
 
 namespace {
 
@@ -97,12 +97,12 @@ int main(int argc, char** argv) {
     double iters = 0, total = 0;
     int solved = 0, recess = 0;
     for (int s = 1; s <= a.seeds; ++s) {
-      ece::planning::SolveOptions o;
+      ece::app::SolveOptions o;
       o.planner = a.planner;
       o.seed = static_cast<std::uint64_t>(s);
       if (a.time_limit >= 0) o.time_limit = a.time_limit;
       if (a.max_iterations > 0) o.max_iterations = a.max_iterations;
-      const auto r = ece::planning::solveProblem(p, o);
+      const auto r = ece::app::solveProblem(p, o);
       const bool ok = r.status == ece::planning::PlannerStatus::EXACT_SOLUTION;
       bool all_in = ok && !r.final_tools.empty() && r.final_in_contact;
       for (const auto& t : r.final_tools) all_in = all_in && inRecess(t);

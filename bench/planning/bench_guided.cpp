@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/solve_problem.hpp"
 
 namespace {
 
@@ -128,11 +128,11 @@ int main(int argc, char** argv) {
       row.limit = limit_arg > 0 ? limit_arg : p.params.time_limit;
       std::vector<double> times, iters;
       for (int s = 1; s <= seeds; ++s) {
-        ece::planning::SolveOptions o;
+        ece::app::SolveOptions o;
         o.planner = planner;
         o.seed = static_cast<std::uint64_t>(s);
         o.time_limit = row.limit;
-        const auto r = ece::planning::solveProblem(p, o);
+        const auto r = ece::app::solveProblem(p, o);
         const bool ok = r.status == ece::planning::PlannerStatus::EXACT_SOLUTION;
         row.solved += ok;
         times.push_back(ok ? r.time : row.limit);

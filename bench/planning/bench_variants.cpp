@@ -20,12 +20,16 @@
 #include <string>
 #include <vector>
 
+#include "ece/app/execute_problem.hpp"
+#include "ece/app/execution.hpp"
+#include "ece/app/plan_json.hpp"
+#include "ece/app/problem_setup.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/execute_policy.hpp"
 #include "ece/planning/variants.hpp"
 #include "ece/viz/draw_policy.hpp"
 
 namespace ep = ece::planning;
+namespace ea = ece::app;
 
 using Variants = ep::VariantList<ep::CerrtVariant, ep::ConCerrtVariant, ep::ConCerrtStrictVariant>;
 
@@ -40,10 +44,10 @@ struct Row {
 // Apply ECE_CONTINGENT's key=value list to a contingent planner (no-op for conformant ones).
 template <class Pl>
 void applyContingentOverrides(Pl& planner) {
-  if constexpr (ep::kIsContingent<Pl>) {
+  if constexpr (Pl::kContingent) {
     const char* env = std::getenv("ECE_CONTINGENT");
     if (!env) return;
-    auto& cs = planner.contingent().settings;
+    auto& cs = planner.contingentSettings();
     auto& ps = planner.partition().settings;
     std::string all(env);
     std::size_t pos = 0;
@@ -86,30 +90,30 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
   Row row;
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
-      auto planner = ep::makePlanner<V>(robot, p, static_cast<std::uint64_t>(s));
+      auto planner = ea::makePlanner<V>(robot, p, static_cast<std::uint64_t>(s));
       applyContingentOverrides(planner);
       ep::PlannerTerminationCondition ptc(time_s);
       const auto status = planner.solve(ptc);
-      const double pp = ep::successProbability(planner);
+      const double pp = planner.probability();
       ++row.runs;
       row.exact += status == ep::PlannerStatus::EXACT_SOLUTION;
       row.p_sum += pp;
-      if constexpr (ep::kIsContingent<decltype(planner)>)
-        row.coverage_sum += planner.contingent().policy().coverage();
+      if constexpr (decltype(planner)::kContingent)
+        row.coverage_sum += planner.policy().coverage();
       else
         row.coverage_sum += pp;
       row.times.push_back(planner.planningTime());
       if (pp <= 0.0 || trials <= 0) continue;
       ++row.positive;
       row.p_solved_sum += pp;
-      ep::ExecuteOptions eo;
+      ea::ExecuteOptions eo;
       eo.trials = trials;
       eo.seed = 1000 + static_cast<std::uint64_t>(s);
-      ep::ExecutionReport rep;
-      if constexpr (ep::kIsContingent<decltype(planner)>)
-        rep = ep::executeContingent(planner, eo);
+      ea::ExecutionReport rep;
+      if constexpr (decltype(planner)::kContingent)
+        rep = ea::executeContingent(planner, eo);
       else
-        rep = ep::executePlan(p, ep::planJson(planner), eo);
+        rep = ea::executePlan(p, ea::planJson(planner), eo);
       row.exec_trials += rep.trials;
       row.exec_successes += rep.successes;
     }
@@ -149,13 +153,13 @@ template <class Pl>
 void diagnose(const Pl& pl, int trials) {
   using Ctx = typename Pl::Context;
   const Ctx ctx(pl.context().robot(), pl.context().scene(), pl.context().noise(),
-                ep::executionSettings(pl.settings()));
-  const auto& g = pl.contingent().policy();
+                ea::executionSettings(pl.settings()));
+  const auto& g = pl.policy();
   const auto& robot = ctx.robot();
   const ece::geometry::Vec3 goal_tool = robot.toolPose(pl.problem().goal).translation();
   int success = 0, missed = 0, open = 0, invalid = 0, closest = 0, closest_ok = 0, other = 0;
   for (int i = 0; i < trials; ++i) {
-    auto rng = ep::trialRng(77, i);
+    auto rng = ea::trialRng(77, i);
     auto b0 =
         ece::belief::sampleInitialBelief(robot, pl.problem().start, pl.problem().sigma_init, 1, rng,
                                          [&](auto& p) { return ctx.detector().admit(p); });
@@ -180,7 +184,7 @@ void diagnose(const Pl& pl, int trials) {
           !pl.sensor().same(g.node(node).outcomes[static_cast<std::size_t>(k)].observation, o))
         used_closest = true;
       const int next = g.next(node, o);
-      if (next == ep::kNoBranch) {
+      if (next == ea::kNoBranch) {
         ++open;
         failed = true;
         break;
@@ -198,7 +202,7 @@ void diagnose(const Pl& pl, int trials) {
   Mass v, s;
   account(g, g.root(), 1.0, false, v);
   account(g, g.root(), 1.0, true, s);
-  const auto ci = ece::stats::wilson_interval(success, trials);
+  const auto ci = ece::stats::wilsonInterval(success, trials);
   std::printf(
       "  planner: P(pi) %.3f (open %.3f, lost %.3f)   N-shares: goal %.3f open %.3f\n"
       "  executed %d: success %.3f [%.3f, %.3f] %s; missed_goal %.3f open_branch %.3f invalid %.3f"
@@ -221,28 +225,28 @@ int diagMain(int argc, char** argv) {
   p.sigma_motion.setConstant(sigma);
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
-      auto pl = ep::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
+      auto pl = ea::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
       applyContingentOverrides(pl);
-      pl.contingent().settings.verification_particles = m;
+      pl.contingentSettings().verification_particles = m;
       pl.solve(ep::PlannerTerminationCondition(1e9, iters));
       std::printf("seed %d: %s, P(pi) %.3f, coverage %.3f, %zu trees\n", s,
-                  ep::statusName(pl.status()).data(), pl.contingent().probability(),
-                  pl.contingent().policy().coverage(), pl.contingent().treeCount());
+                  ep::statusName(pl.status()).data(), pl.probability(), pl.policy().coverage(),
+                  pl.treeCount());
       diagnose(pl, trials);
       if (const char* svg = std::getenv("ECE_DIAG_SVG"); svg && s == 1)  // seed 1's policy
         if (FILE* f = std::fopen(svg, "w")) {
-          std::fputs(ece::viz::drawPolicy(ep::planJson(pl)).c_str(), f);
+          std::fputs(ece::viz::drawPolicy(ea::planJson(pl)).c_str(), f);
           std::fclose(f);
         }
       if (std::getenv("ECE_DIAG_REPEAT")) {
         std::printf("  re-estimated:");
-        for (int r = 0; r < 4; ++r) std::printf(" %.3f", pl.contingent().reestimate(pl));
+        for (int r = 0; r < 4; ++r) std::printf(" %.3f", pl.reestimate());
         for (std::uint64_t es : {78u, 79u, 80u}) {
-          ep::ExecuteOptions eo;
+          ea::ExecuteOptions eo;
           eo.trials = trials;
           eo.seed = es;
           std::printf("  exec(seed %d) %.3f", static_cast<int>(es),
-                      ep::executeContingent(pl, eo).rate());
+                      ea::executeContingent(pl, eo).rate());
         }
         std::printf("\n");
       }
@@ -288,7 +292,7 @@ int main(int argc, char** argv) {
       std::sort(t.begin(), t.end());
       char exec[64] = "-";
       if (r.exec_trials > 0) {
-        const auto ci = ece::stats::wilson_interval(r.exec_successes, r.exec_trials);
+        const auto ci = ece::stats::wilsonInterval(r.exec_successes, r.exec_trials);
         std::snprintf(exec, sizeof exec, "%.3f [%.3f, %.3f]",
                       static_cast<double>(r.exec_successes) / r.exec_trials, ci.low, ci.high);
       }

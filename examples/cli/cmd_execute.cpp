@@ -9,9 +9,9 @@
 #include <memory>
 
 #include "command.hpp"
+#include "ece/app/execute_problem.hpp"
+#include "ece/app/execution.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/execute.hpp"
-#include "ece/planning/execute_policy.hpp"
 #include "noise_overrides.hpp"
 
 namespace {
@@ -40,28 +40,28 @@ void runExecute(const ExecuteCliOptions& o) {
                                 std::to_string(o.trials));
   ece::scene::Problem p = ece::io::loadProblem(o.problem);
   const auto plan = readPlan(o.plan);
-  ece::planning::ExecutionReport r;
+  ece::app::ExecutionReport r;
   try {
-    ece::planning::checkPlanMatches(p, plan);  // robot and problem first, then the model
-    ece::planning::applyExecutionModel(plan, p);
+    ece::app::checkPlanMatches(p, plan);  // robot and problem first, then the model
+    ece::app::applyExecutionModel(plan, p);
     o.model.applyTo(p);
-    ece::planning::ExecuteOptions eo;
+    ece::app::ExecuteOptions eo;
     eo.trials = o.trials;
     eo.seed = o.seed;
     eo.check_observations = !o.open_loop;
-    if (ece::planning::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
+    if (ece::app::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
       if (o.open_loop) throw std::invalid_argument("--open-loop: only for action sequences");
-      r = ece::planning::executePolicyJson(p, plan, eo);
+      r = ece::app::executePolicyJson(p, plan, eo);
     } else {
-      r = ece::planning::executePlan(p, plan, eo);
+      r = ece::app::executePlan(p, plan, eo);
     }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(o.plan + ": " + e.what());
   }
-  const auto model = ece::planning::executionModelJson(p);
+  const auto model = ece::app::executionModelJson(p);
   const std::string planner = plan.value("planner", std::string("unknown"));
   const std::string size =
-      ece::planning::isPolicyPlan(plan)
+      ece::app::isPolicyPlan(plan)
           ? std::to_string(plan["policy"].value("nodes", nlohmann::ordered_json::array()).size()) +
                 " policy nodes"
           : std::to_string(plan["steps"].size()) + " steps";

@@ -9,9 +9,10 @@
 #include <memory>
 
 #include "command.hpp"
+#include "ece/app/execute_problem.hpp"
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/execute.hpp"
-#include "ece/planning/solve_problem.hpp"
+#include "ece/io/robot_factory.hpp"
 #include "ece/viz/draw_policy.hpp"
 #include "ece/viz/draw_tree.hpp"
 #include "noise_overrides.hpp"
@@ -69,7 +70,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   }
   if (o.time_limit == 0.0)  // a zero budget can only time out: say so instead of planning
     throw CLI::RuntimeError("--time-limit: expected a positive number of seconds, got 0", 2);
-  ece::planning::SolveOptions so;
+  ece::app::SolveOptions so;
   so.planner = o.planner;
   if (seed_given) so.seed = o.seed;
   if (o.time_limit >= 0) so.time_limit = o.time_limit;
@@ -78,13 +79,13 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   so.want_tree = !o.tree.empty() || !o.svg.empty() || !o.plan_svg.empty();
   so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
                                             : ece::belief::UncertaintySpace::Tool;
-  ece::planning::SolveResult r;
+  ece::app::SolveResult r;
   try {
-    r = ece::planning::solveProblem(p, so);
+    r = ece::app::solveProblem(p, so);
   } catch (const std::exception& e) {
     throw CLI::RuntimeError(e.what(), 2);
   }
-  r.plan["execution_model"] = ece::planning::executionModelJson(p);
+  r.plan["execution_model"] = ece::app::executionModelJson(p);
   if (!o.output.empty()) writeJson(o.output, r.plan);
   if (r.plan.contains("policy") && !o.svg.empty()) {  // contingent: the policy graph
     std::ofstream f(o.svg);
@@ -130,7 +131,7 @@ const ece::cli::Register reg{
                       "Planner: cerrt, cet, ceet (conformant; paper 4, 6), concerrt, concet, "
                       "conceet (contingent policy; --svg draws it), concerrt_strict (no part "
                       "dropped), or rrt (N=1, sigma=0, gamma=0)")
-          ->check(CLI::IsMember(ece::planning::plannerNames()));
+          ->check(CLI::IsMember(ece::app::plannerNames()));
       auto* seed = sub->add_option("--seed", o->seed, "Random seed (default: the problem's)");
       sub->add_option("--time-limit", o->time_limit, "Seconds (default: the problem's)")
           ->check(CLI::NonNegativeNumber);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ece/app/problem_setup.hpp"
 #include "ece/io/robot_factory.hpp"
 #include "ece/planning/variants.hpp"
 #include "ece/scene/problem.hpp"
@@ -16,7 +17,7 @@ namespace ece::test {
 template <class V, class F>
 void withPlanner(const scene::Problem& p, std::uint64_t seed, std::int64_t iterations, F&& f) {
   io::visitRobot(p.robot, [&](const auto& robot) {
-    auto pl = planning::makePlanner<V>(robot, p, seed);
+    auto pl = app::makePlanner<V>(robot, p, seed);
     pl.solve(planning::PlannerTerminationCondition(1e9, iterations));
     f(pl, p);
   });

@@ -1,8 +1,8 @@
 // CERRT end to end on the bundled gripper problem: solves, is deterministic, reports statuses.
 #include <catch2/catch.hpp>
 
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/solve_problem.hpp"
 
 namespace {
 // Gain-error noise at σ 0.1 (the original plan file's value) keeps these runs short; the bundled
@@ -13,8 +13,8 @@ ece::scene::Problem load(const char* name) {
   p.sigma_motion.setConstant(0.1);
   return p;
 }
-ece::planning::SolveOptions opts(std::uint64_t seed) {
-  ece::planning::SolveOptions o;
+ece::app::SolveOptions opts(std::uint64_t seed) {
+  ece::app::SolveOptions o;
   o.seed = seed;
   o.time_limit = 1e9;  // not timed: bounded by iterations
   o.max_iterations = 20000;
@@ -24,7 +24,7 @@ ece::planning::SolveOptions opts(std::uint64_t seed) {
 
 TEST_CASE("CERRT solves gripper_pomdp within bounded iterations; all particles end in goal") {
   auto p = load("gripper_pomdp");
-  auto r = ece::planning::solveProblem(p, opts(1));
+  auto r = ece::app::solveProblem(p, opts(1));
   REQUIRE(r.status == ece::planning::PlannerStatus::EXACT_SOLUTION);
   CHECK(r.iterations <= 20000);
   REQUIRE(r.plan["steps"].size() >= 1);
@@ -34,8 +34,8 @@ TEST_CASE("CERRT solves gripper_pomdp within bounded iterations; all particles e
 
 TEST_CASE("same seed gives the same plan byte for byte") {
   auto p = load("gripper_pomdp");
-  auto a = ece::planning::solveProblem(p, opts(5));
-  auto b = ece::planning::solveProblem(p, opts(5));
+  auto a = ece::app::solveProblem(p, opts(5));
+  auto b = ece::app::solveProblem(p, opts(5));
   CHECK(a.plan.dump() == b.plan.dump());
   CHECK(a.iterations == b.iterations);
   CHECK(a.tree_size == b.tree_size);
@@ -46,20 +46,20 @@ TEST_CASE("statuses: invalid start, invalid goal, zero time budget") {
   auto bad_start = p;
   bad_start.start.mean = Eigen::Vector2d(0.08, -2.3);  // palm inside the block
   bad_start.start.sigma_init = Eigen::Vector2d::Zero();
-  CHECK(ece::planning::solveProblem(bad_start, opts(1)).status ==
+  CHECK(ece::app::solveProblem(bad_start, opts(1)).status ==
         ece::planning::PlannerStatus::INVALID_START);
   auto out_of_limits = p;
   out_of_limits.start.mean = Eigen::Vector2d(3.0, 0.0);
   out_of_limits.start.sigma_init = Eigen::Vector2d::Zero();
-  CHECK(ece::planning::solveProblem(out_of_limits, opts(1)).status ==
+  CHECK(ece::app::solveProblem(out_of_limits, opts(1)).status ==
         ece::planning::PlannerStatus::INVALID_START);
   auto bad_goal = p;
   bad_goal.goal.configuration = Eigen::Vector2d(0.08, -2.3);
-  CHECK(ece::planning::solveProblem(bad_goal, opts(1)).status ==
+  CHECK(ece::app::solveProblem(bad_goal, opts(1)).status ==
         ece::planning::PlannerStatus::INVALID_GOAL);
   auto o = opts(1);
   o.time_limit = 0.0;
-  auto r = ece::planning::solveProblem(p, o);
+  auto r = ece::app::solveProblem(p, o);
   CHECK(r.status == ece::planning::PlannerStatus::TIMEOUT);
   CHECK(r.plan["steps"].empty());
 }
@@ -72,7 +72,7 @@ TEST_CASE("gripper_maze with the paper's sigma_init 0.2 grows past the root (see
   for (std::uint64_t seed : {2, 3, 4}) {
     auto o = opts(seed);
     o.max_iterations = 3000;
-    const auto r = ece::planning::solveProblem(p, o);
+    const auto r = ece::app::solveProblem(p, o);
     CHECK(r.tree_size > 20);
   }
 }

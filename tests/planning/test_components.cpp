@@ -4,10 +4,10 @@
 #include <numeric>
 
 #include "../policy/table_scene.hpp"
+#include "ece/core/termination.hpp"
 #include "ece/planning/expand.hpp"
 #include "ece/planning/nearest_neighbors.hpp"
 #include "ece/planning/status.hpp"
-#include "ece/planning/termination.hpp"
 #include "ece/sensing/contact_sensors.hpp"
 
 using ece::robot::PlanarGripper;

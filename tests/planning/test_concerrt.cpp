@@ -4,13 +4,17 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
+#include "ece/app/execute_problem.hpp"
+#include "ece/app/execution.hpp"
+#include "ece/app/plan_json.hpp"
+#include "ece/app/problem_setup.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/execute_policy.hpp"
 #include "ece/planning/variants.hpp"
 #include "ece/viz/draw_policy.hpp"
 #include "policy_fixture.hpp"
 
 namespace ep = ece::planning;
+namespace ea = ece::app;
 
 namespace {
 
@@ -33,8 +37,8 @@ using ece::test::acyclicFrom;
 
 TEST_CASE("ConCERRT: a contingent policy where CERRT has none; graph and P(pi) are consistent") {
   withPlanner<ep::ConCerrtVariant>(1, 20000, [](const auto& pl, const auto& problem) {
-    const auto& g = pl.contingent().policy();
-    const double p = pl.contingent().probability();
+    const auto& g = pl.policy();
+    const double p = pl.probability();
     CHECK(p > 0.1);
     CHECK(p <= 1.0);
     std::vector<int> state(static_cast<std::size_t>(g.size()), 0);
@@ -59,7 +63,7 @@ TEST_CASE("ConCERRT: a contingent policy where CERRT has none; graph and P(pi) a
       CHECK(g.probability(i) == Approx(expect));
     }
     CHECK(branched);  // a contingency, not a sequence
-    const auto j = ep::planJson(pl);
+    const auto j = ea::planJson(pl);
     CHECK(j["p_pi"].template get<double>() == Approx(p));
     CHECK(j["policy"]["nodes"].size() == static_cast<std::size_t>(g.size()));
     const std::string svg = ece::viz::drawPolicy(j);
@@ -72,35 +76,35 @@ TEST_CASE("ConCERRT: a contingent policy where CERRT has none; graph and P(pi) a
 TEST_CASE("ConCERRT: the same seed gives the same policy byte for byte") {
   std::string a, b;
   withPlanner<ep::ConCerrtVariant>(
-      4, 3000, [&](const auto& pl, const auto&) { a = ep::planJson(pl).dump(); });
+      4, 3000, [&](const auto& pl, const auto&) { a = ea::planJson(pl).dump(); });
   withPlanner<ep::ConCerrtVariant>(
-      4, 3000, [&](const auto& pl, const auto&) { b = ep::planJson(pl).dump(); });
+      4, 3000, [&](const auto& pl, const auto&) { b = ea::planJson(pl).dump(); });
   CHECK(a == b);
 }
 
 TEST_CASE("strict partition reaches P(pi) = 1 on gripper_pomdp") {
   withPlanner<ep::ConCerrtStrictVariant>(1, 40000, [](const auto& pl, const auto&) {
     CHECK(pl.status() == ep::PlannerStatus::EXACT_SOLUTION);
-    CHECK(pl.contingent().policy().coverage() == Approx(1.0));  // no branch open or dropped
-    CHECK(pl.contingent().probability() > 0.5);                 // the verified P(π)
+    CHECK(pl.policy().coverage() == Approx(1.0));  // no branch open or dropped
+    CHECK(pl.probability() > 0.5);                 // the verified P(π)
   });
 }
 
 namespace {
 struct Honesty {
   double p = 0.0;
-  ep::ExecutionReport rep;
+  ea::ExecutionReport rep;
 };
 Honesty honesty(std::uint64_t seed) {
   Honesty h;
   withPlanner<ep::ConCerrtVariant>(seed, 20000, [&](const auto& pl, const auto& problem) {
-    h.p = pl.contingent().probability();
-    ep::ExecuteOptions eo;
+    h.p = pl.probability();
+    ea::ExecuteOptions eo;
     eo.trials = 1000;
     eo.seed = 77;
-    h.rep = ep::executeContingent(pl, eo);
+    h.rep = ea::executeContingent(pl, eo);
     // The same loop through the JSON that `ece execute` reads.
-    const auto rep_json = ep::executePolicyJson(problem, ep::planJson(pl), eo);
+    const auto rep_json = ea::executePolicyJson(problem, ea::planJson(pl), eo);
     CHECK(rep_json.successes == h.rep.successes);
     std::printf("seed %d: P(pi) %.3f executed %.3f [%.3f, %.3f]\n", static_cast<int>(seed), h.p,
                 h.rep.rate(), h.rep.interval.low, h.rep.interval.high);
@@ -129,9 +133,9 @@ TEST_CASE("ConCERRT honours its time limit with the final verification included"
   auto p = gripper();
   p.sigma_motion.setConstant(0.4);  // unsolved in 3 s: the limit, not coverage 1, ends the search
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
-    auto pl = ep::makePlanner<ep::ConCerrtVariant>(robot, p, 2);
-    pl.contingent().settings.verification_particles = 200;
-    pl.contingent().settings.final_verification_particles = 40000;
+    auto pl = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 2);
+    pl.contingentSettings().verification_particles = 200;
+    pl.contingentSettings().final_verification_particles = 40000;
     ep::PlannerTerminationCondition ptc(3.0);
     const auto status = pl.solve(ptc);
     INFO("status " << ep::statusName(status) << ", " << pl.planningTime() << " s");

@@ -2,8 +2,8 @@
 // uncertainty-unaware baseline's; runs are deterministic per seed; bad plans are rejected.
 #include <catch2/catch.hpp>
 
+#include "ece/app/execute_problem.hpp"
 #include "ece/io/problem_io.hpp"
-#include "ece/planning/execute.hpp"
 
 namespace {
 using ece::planning::Json;
@@ -18,18 +18,18 @@ ece::scene::Problem load(const char* name) {
 }
 
 Json solve(const ece::scene::Problem& p, const char* planner, std::uint64_t seed) {
-  ece::planning::SolveOptions o;
+  ece::app::SolveOptions o;
   o.planner = planner;
   o.seed = seed;
   o.time_limit = 1e9;  // bounded by iterations, not time
   o.max_iterations = 20000;
-  auto r = ece::planning::solveProblem(p, o);
+  auto r = ece::app::solveProblem(p, o);
   REQUIRE(r.status == ece::planning::PlannerStatus::EXACT_SOLUTION);
   return r.plan;
 }
 
-ece::planning::ExecuteOptions trials(int m, std::uint64_t seed) {
-  ece::planning::ExecuteOptions o;
+ece::app::ExecuteOptions trials(int m, std::uint64_t seed) {
+  ece::app::ExecuteOptions o;
   o.trials = m;
   o.seed = seed;
   return o;
@@ -47,8 +47,8 @@ const Json& cerrtPlan() {
 
 TEST_CASE("a CERRT plan succeeds under fresh noise; the baseline's clearly less often") {
   const auto& p = pomdp();
-  const auto cerrt = ece::planning::executePlan(p, cerrtPlan(), trials(1000, 7));
-  const auto rrt = ece::planning::executePlan(p, solve(p, "rrt", 1), trials(1000, 7));
+  const auto cerrt = ece::app::executePlan(p, cerrtPlan(), trials(1000, 7));
+  const auto rrt = ece::app::executePlan(p, solve(p, "rrt", 1), trials(1000, 7));
   INFO("cerrt " << cerrt.toJson().dump() << "\nrrt " << rrt.toJson().dump());
   CHECK(cerrt.trials == 1000);
   CHECK(cerrt.interval.low > 0.8);
@@ -63,10 +63,10 @@ TEST_CASE("a CERRT plan succeeds under fresh noise; the baseline's clearly less 
 
 TEST_CASE("same seed gives the same outcome; another seed other draws") {
   const auto& p = pomdp();
-  const auto a = ece::planning::executePlan(p, cerrtPlan(), trials(200, 3));
-  const auto b = ece::planning::executePlan(p, cerrtPlan(), trials(200, 3));
+  const auto a = ece::app::executePlan(p, cerrtPlan(), trials(200, 3));
+  const auto b = ece::app::executePlan(p, cerrtPlan(), trials(200, 3));
   CHECK(a.toJson().dump() == b.toJson().dump());
-  const auto c = ece::planning::executePlan(p, cerrtPlan(), trials(200, 4));
+  const auto c = ece::app::executePlan(p, cerrtPlan(), trials(200, 4));
   CHECK(c.mean_tool_error != a.mean_tool_error);
 }
 
@@ -74,7 +74,7 @@ TEST_CASE("noise-free execution of the noise-free baseline plan reaches the goal
   auto p = pomdp();
   p.sigma_motion.setZero();
   p.start.sigma_init.setZero();
-  const auto r = ece::planning::executePlan(p, solve(p, "rrt", 2), trials(5, 1));
+  const auto r = ece::app::executePlan(p, solve(p, "rrt", 2), trials(5, 1));
   CHECK(r.successes == 5);
 }
 
@@ -85,7 +85,7 @@ TEST_CASE("an observation with no branch fails the trial at that step") {
   // Expect a contact on body 0 after the first action, which the plan never makes there.
   auto& obs = plan["steps"][0]["expected_observation"]["bodies"];
   obs = obs.empty() ? Json::array({0, 1, 2, 3}) : Json::array();
-  const auto r = ece::planning::executePlan(p, plan, trials(20, 1));
+  const auto r = ece::app::executePlan(p, plan, trials(20, 1));
   CHECK(r.successes == 0);
   CHECK(r.outcomes.at("no_branch") + r.outcomes.at("invalid") == 20);
   CHECK(r.outcomes.at("no_branch") > 0);
@@ -97,7 +97,7 @@ TEST_CASE("bad plans are rejected with the field named") {
   auto fails_with = [&](Json plan, const std::string& field) {
     CAPTURE(field);
     try {
-      ece::planning::executePlan(p, plan, trials(5, 1));
+      ece::app::executePlan(p, plan, trials(5, 1));
       FAIL("accepted a bad plan");
     } catch (const std::invalid_argument& e) {
       CHECK_THAT(e.what(), Catch::Contains(field));
@@ -162,17 +162,17 @@ TEST_CASE("bad plans are rejected with the field named") {
   }
   fails_with(Json::array(), "plan");
   fails_with(Json{{"schema_version", 2}}, "plan/schema_version");
-  CHECK_THROWS_WITH(ece::planning::executePlan(p, plan, trials(0, 1)), Catch::Contains("--trials"));
+  CHECK_THROWS_WITH(ece::app::executePlan(p, plan, trials(0, 1)), Catch::Contains("--trials"));
 }
 
 TEST_CASE("the execution model recorded in a plan is applied on execution") {
   auto p = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
   Json plan;
-  plan["execution_model"] = ece::planning::executionModelJson(pomdp());
-  ece::planning::applyExecutionModel(plan, p);
+  plan["execution_model"] = ece::app::executionModelJson(pomdp());
+  ece::app::applyExecutionModel(plan, p);
   CHECK(p.noise == ece::scene::NoiseKind::GainError);
   CHECK(p.sigma_motion.isApprox(pomdp().sigma_motion));
   plan["execution_model"]["noise"] = "cosmic";
-  CHECK_THROWS_WITH(ece::planning::applyExecutionModel(plan, p),
+  CHECK_THROWS_WITH(ece::app::applyExecutionModel(plan, p),
                     Catch::Contains("plan/execution_model/noise"));
 }

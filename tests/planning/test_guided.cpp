@@ -4,9 +4,10 @@
 #include <cstdio>
 #include <set>
 
+#include "ece/app/problem_setup.hpp"
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/planning/guided.hpp"
-#include "ece/planning/solve_problem.hpp"
 
 namespace {
 using ece::planning::CeetBalance;
@@ -22,8 +23,8 @@ ece::scene::Problem load(const char* name) {
   return p;
 }
 
-ece::planning::SolveOptions opts(const char* planner, std::uint64_t seed) {
-  ece::planning::SolveOptions o;
+ece::app::SolveOptions opts(const char* planner, std::uint64_t seed) {
+  ece::app::SolveOptions o;
   o.planner = planner;
   o.seed = seed;
   o.time_limit = 1e9;  // not timed: bounded by iterations
@@ -37,14 +38,14 @@ void cetSamples(const ece::scene::Problem& pr, const R& robot, int n, int& in_s,
                 std::set<int>& spheres, bool& in_limits) {
   using T =
       ece::planning::PlannerTraits<R, ece::sensing::AnySensor, ece::policy::AnyNoise<R::kDof>>;
-  typename T::Context ctx(robot, pr.scene, ece::planning::makeNoise<R::kDof>(pr),
+  typename T::Context ctx(robot, pr.scene, ece::app::makeNoise<R::kDof>(pr),
                           ece::policy::SimulationSettings{});
   ece::planning::PlanningProblem<typename R::Configuration> pp;
   pp.start = ece::io::toConfiguration<R>(pr.start.mean, "start");
   pp.goal = ece::io::toConfiguration<R>(pr.goal.configuration, "goal");
   pp.goal_tolerance = pr.goal.tolerance;
   pp.seed = pr.params.seed;
-  auto s = ece::planning::settingsFrom(pr.params);
+  auto s = ece::app::plannerConfiguration(pr.params).planner;
   s.goal_bias = 0.0;
   ece::planning::CetExpand<T> cet(ctx, pp, s);
   REQUIRE(cet.guidance().solved());
@@ -170,7 +171,7 @@ TEST_CASE("CET and CEET solve gripper_maze within bounded iterations") {
     INFO(planner);
     int solved = 0;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      auto r = ece::planning::solveProblem(p, opts(planner, seed));
+      auto r = ece::app::solveProblem(p, opts(planner, seed));
       if (r.status != PlannerStatus::EXACT_SOLUTION) continue;
       ++solved;
       CHECK(r.iterations <= 20000);
@@ -197,9 +198,9 @@ TEST_CASE("CEET on gripper_maze advances along S through feedback") {
     pp.goal = pr.goal.configuration;
     pp.goal_tolerance = pr.goal.tolerance;
     pp.seed = seed;
-    ece::planning::Ceet<T> planner(robot, pr.scene, ece::sensing::makeSensor(pr.sensor),
-                                   ece::planning::makeNoise<2>(pr), pp,
-                                   ece::planning::settingsFrom(pr.params));
+    ece::planning::Ceet<T> planner(robot, pr.scene, ece::app::makeSensor(pr.sensor),
+                                   ece::app::makeNoise<2>(pr), pp,
+                                   ece::app::plannerConfiguration(pr.params).planner);
     if (planner.solve(ece::planning::PlannerTerminationCondition(1e9, 20000)) !=
         PlannerStatus::EXACT_SOLUTION)
       continue;
@@ -217,8 +218,8 @@ TEST_CASE("CEET on gripper_maze advances along S through feedback") {
 TEST_CASE("CET and CEET: the same seed gives the same plan") {
   const auto p = load("gripper_maze");
   for (const char* planner : {"cet", "ceet"}) {
-    auto a = ece::planning::solveProblem(p, opts(planner, 4));
-    auto b = ece::planning::solveProblem(p, opts(planner, 4));
+    auto a = ece::app::solveProblem(p, opts(planner, 4));
+    auto b = ece::app::solveProblem(p, opts(planner, 4));
     INFO(planner);
     CHECK(a.plan.dump() == b.plan.dump());
     CHECK(a.iterations == b.iterations);
@@ -253,7 +254,7 @@ TEST_CASE("CEET leaves a start belief wedged in a corridor (gripper_large_maze s
   const auto p = load("gripper_large_maze");
   auto o = opts("ceet", 20);
   o.max_iterations = 50000;
-  const auto r = ece::planning::solveProblem(p, o);
+  const auto r = ece::app::solveProblem(p, o);
   REQUIRE(r.status == PlannerStatus::EXACT_SOLUTION);
   CHECK(r.final_max_tool_error <= p.goal.tolerance);
 }

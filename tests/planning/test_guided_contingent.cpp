@@ -8,21 +8,24 @@
 #include <type_traits>
 #include <vector>
 
+#include "ece/app/plan_json.hpp"
+#include "ece/app/problem_setup.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/planning/guided.hpp"
 #include "ece/planning/variants.hpp"
 #include "policy_fixture.hpp"
 
 namespace ep = ece::planning;
+namespace ea = ece::app;
 
 namespace {
 
-using TG = ep::ProblemTraits<ece::robot::PlanarGripper>;
+using TG = ea::ProblemTraits<ece::robot::PlanarGripper>;
 static_assert(std::is_same_v<ep::ConCet<TG>, ep::Planner<TG, ep::CetExpand, ep::ContactPartition>>);
 static_assert(
     std::is_same_v<ep::ConCeet<TG>, ep::Planner<TG, ep::CeetExpand, ep::ContactPartition>>);
-static_assert(ep::kIsContingent<ep::ConCet<TG>> && ep::kIsContingent<ep::ConCeet<TG>>);
-static_assert(!ep::kIsContingent<ep::Cet<TG>> && !ep::kIsContingent<ep::Ceet<TG>>);
+static_assert(ep::ConCet<TG>::kContingent && ep::ConCeet<TG>::kContingent);
+static_assert(!ep::Cet<TG>::kContingent && !ep::Ceet<TG>::kContingent);
 
 ece::scene::Problem gripper() {
   return ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
@@ -38,8 +41,8 @@ using ece::test::acyclicFrom;
 
 template <class Pl>
 void checkPolicy(const Pl& pl) {
-  const auto& g = pl.contingent().policy();
-  const double p = ep::successProbability(pl);
+  const auto& g = pl.policy();
+  const double p = pl.probability();
   CHECK(p > 0.0);
   CHECK(p <= 1.0 + 1e-12);
   REQUIRE(g.size() > 0);
@@ -66,7 +69,7 @@ void checkPolicy(const Pl& pl) {
   }
   CHECK(goals >= 1);
   CHECK(g.probability() == Approx(p));
-  const auto j = ep::planJson(pl);
+  const auto j = ea::planJson(pl);
   CHECK(j["p_pi"].template get<double>() == Approx(p));
   CHECK(j["policy"]["nodes"].size() == static_cast<std::size_t>(g.size()));
 }
@@ -86,8 +89,8 @@ TEST_CASE("ConCET and ConCEET: the same seed gives the same policy byte for byte
   auto twice = [](auto tag) {
     using V = decltype(tag);
     std::string a, b;
-    withPlanner<V>(3, 2000, [&](const auto& pl) { a = ep::planJson(pl).dump(); });
-    withPlanner<V>(3, 2000, [&](const auto& pl) { b = ep::planJson(pl).dump(); });
+    withPlanner<V>(3, 2000, [&](const auto& pl) { a = ea::planJson(pl).dump(); });
+    withPlanner<V>(3, 2000, [&](const auto& pl) { b = ea::planJson(pl).dump(); });
     INFO(V::kName);
     CHECK(!a.empty());
     CHECK(a == b);

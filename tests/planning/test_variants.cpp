@@ -2,11 +2,13 @@
 // combination, each instantiation runs, and ContactPartition splits, drops and refills as stated.
 #include <catch2/catch.hpp>
 
+#include "ece/app/problem_setup.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/planning/variants.hpp"
 #include "ece/sensing/contact_sensors.hpp"
 
 namespace ep = ece::planning;
+namespace ea = ece::app;
 namespace es = ece::sensing;
 using ece::robot::BarrettWam;
 using ece::robot::PlanarGripper;
@@ -27,9 +29,9 @@ static_assert(conceptsHold<Tr<PlanarGripper, es::AnySensor>>());
 static_assert(conceptsHold<Tr<BarrettWam, es::TactileSensor>>());
 static_assert(conceptsHold<Tr<BarrettWam, es::ForceSensor>>());
 static_assert(conceptsHold<Tr<BarrettWam, es::AnySensor>>());
-static_assert(!ep::kIsContingent<ep::Cerrt<Tr<PlanarGripper, es::AnySensor>>>);
-static_assert(ep::kIsContingent<ep::ConCerrt<Tr<PlanarGripper, es::AnySensor>>>);
-static_assert(ep::kIsContingent<ep::ConCet<Tr<BarrettWam, es::AnySensor>>>);
+static_assert(!ep::Cerrt<Tr<PlanarGripper, es::AnySensor>>::kContingent);
+static_assert(ep::ConCerrt<Tr<PlanarGripper, es::AnySensor>>::kContingent);
+static_assert(ep::ConCet<Tr<BarrettWam, es::AnySensor>>::kContingent);
 
 namespace {
 
@@ -43,20 +45,20 @@ S sensorOf(const ece::scene::Problem&) {
 }
 template <>
 es::AnySensor sensorOf<es::AnySensor>(const ece::scene::Problem& p) {
-  return es::makeSensor(p.sensor);
+  return ece::app::makeSensor(p.sensor);
 }
 
 // Construct and run variant V over robot R with sensor S for a few iterations; returns iterations.
 template <template <class> class V, class S, class R>
 std::int64_t runFew(const R& robot, const ece::scene::Problem& p) {
   using T = Tr<R, S>;
-  V<T> planner(robot, p.scene, sensorOf<S>(p), ep::makeNoise<R::kDof>(p),
-               ep::planningProblem<R>(p, 3), ep::settingsFrom(p.params));
+  V<T> planner(robot, p.scene, sensorOf<S>(p), ea::makeNoise<R::kDof>(p),
+               ea::planningProblem<R>(p, 3), ece::app::plannerConfiguration(p.params).planner);
   const auto status = planner.solve(ep::PlannerTerminationCondition(60.0, 30));
   CHECK(status != ep::PlannerStatus::INVALID_START);
   CHECK(status != ep::PlannerStatus::INVALID_GOAL);
-  CHECK(ep::successProbability(planner) >= 0.0);
-  CHECK(ep::successProbability(planner) <= 1.0);
+  CHECK(planner.probability() >= 0.0);
+  CHECK(planner.probability() <= 1.0);
   return planner.iterations();
 }
 
@@ -95,7 +97,7 @@ TEST_CASE("every variant tag of the list builds from a problem and reports P(pi)
   int seen = 0;
   ece::io::visitRobot(g.robot, [&](const auto& robot) {
     ep::forEachVariant(ep::VariantList<ep::CerrtVariant, ep::ConCerrtVariant>{}, [&]<class V>() {
-      auto pl = ep::makePlanner<V>(robot, g, 1);
+      auto pl = ea::makePlanner<V>(robot, g, 1);
       pl.solve(ep::PlannerTerminationCondition(60.0, 20));
       CHECK(pl.iterations() == 20);
       ++seen;

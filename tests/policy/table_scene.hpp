@@ -1,9 +1,9 @@
 // A wide table under the planar gripper: the smallest scene where contact collapses uncertainty.
 #pragma once
 
-#include "ece/io/surfaces.hpp"
 #include "ece/robot/planar_gripper.hpp"
 #include "ece/scene/scene.hpp"
+#include "ece/scene/surfaces.hpp"
 
 namespace ece::test {
 
@@ -15,8 +15,8 @@ inline scene::Scene tableScene(double wall_x = 100.0) {
   obs.push_back({"wall", geometry::Box{{0.05, 2.0, 0.5}},
                  geometry::Pose(Eigen::Translation3d(wall_x + 0.05, -1.0, 0.5))});
   std::vector<scene::Surface> surf;
-  surf.push_back(io::boxFace(obs, 0, io::faceIndex("+y")));
-  surf.push_back(io::boxFace(obs, 1, io::faceIndex("-x")));
+  surf.push_back(scene::boxFace(obs, 0, scene::faceIndex("+y")));
+  surf.push_back(scene::boxFace(obs, 1, scene::faceIndex("-x")));
   return scene::Scene("table", std::move(obs), std::move(surf));
 }
 

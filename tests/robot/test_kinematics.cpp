@@ -1,5 +1,6 @@
-// Kinematics of the robot models: concept conformance, forward kinematics against the notes'
-// numbers and an independent DH composition, Jacobians against central differences.
+// Kinematics of the robot models: concept conformance, forward kinematics against the original
+// implementation's numbers and an independent DH composition, Jacobians against central
+// differences.
 #include <Eigen/Geometry>
 #include <array>
 #include <catch2/catch.hpp>
@@ -81,13 +82,14 @@ BarrettWam::Configuration wamDeg(double a, double b, double c, double d, double 
 }  // namespace
 
 TEST_CASE("WAM forward kinematics reproduces the wall tasks' TCPs", "[robot][wam]") {
-  // Simulated wall (wall-rbo2), world offset 0: goal TCP (0.877, 0, 0.451), notes §5.3.
+  // Simulated wall (wall-rbo2), world offset 0: goal TCP (0.877, 0, 0.451), as in the original
+  // implementation.
   const auto sim = robot::makeBarrettWam();
   const geometry::Vec3 sim_goal = sim.toolPose(wamDeg(0, 49, 0, 87, 0, -35, 0)).translation();
   CHECK(sim_goal.isApprox(geometry::Vec3(0.877, 0, 0.451), 2e-3));
   CHECK((sim_goal - geometry::Vec3(0.877, 0, 0.451)).norm() < 2e-3);
 
-  // Real wall: the notes' TCPs (0.087, 0, 0.669) and (0.851, 0, 0.400) are reproduced with
+  // Real wall: the original's TCPs (0.087, 0, 0.669) and (0.851, 0, 0.400) are reproduced with
   // the real-wall world offset z -0.195; with offset 0 both are 0.195 higher.
   BarrettWam::Configuration goal = wamDeg(0, 0, 0, 0, 0, -39, 90);
   goal[1] = 0.704922;
@@ -278,7 +280,7 @@ TEST_CASE("Planar gripper kinematics and bodies", "[robot][gripper]") {
           1e-12);
     CHECK(X[i].linear().isIdentity(0.0));
   }
-  // The inner finger gap is about 0.49 (notes §5.1).
+  // The inner finger gap is about 0.49 (the original's 2d-gripper model).
   const double gap = (0.368 - 0.2463 / 2) - (-0.370 + 0.246 / 2);
   CHECK(gap == Approx(0.49).margin(0.005));
 

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <vector>
 
+#include "ece/app/problem_setup.hpp"
 #include "ece/robot/planar_gripper.hpp"
 #include "ece/sensing/any_sensor.hpp"
 #include "ece/sensing/contact_sensors.hpp"
@@ -63,11 +64,11 @@ TEST_CASE("oracle sensor tells environment surfaces apart even with equal normal
 }
 
 TEST_CASE("AnySensor follows the problem's sensor kind") {
-  auto force = ece::sensing::makeSensor(ece::scene::SensorKind::Force);
+  auto force = ece::app::makeSensor(ece::scene::SensorKind::Force);
   CHECK(std::string(force.name()) == "force");
   CHECK_FALSE(force.same(force.observe(list({contact(1, 0, 0, 0)})),
                          force.observe(list({contact(1, 0, 0, 30)}))));
-  auto tactile = ece::sensing::makeSensor(ece::scene::SensorKind::Tactile);
+  auto tactile = ece::app::makeSensor(ece::scene::SensorKind::Tactile);
   CHECK(tactile.same(tactile.observe(list({contact(1, 0, 0, 0)})),
                      tactile.observe(list({contact(1, 0, 0, 30)}))));
 }

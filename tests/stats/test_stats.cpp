@@ -14,7 +14,7 @@ TEST_CASE("spearman matches the IQ / TV-hours example", "[stats]") {
 }
 
 TEST_CASE("spearman averages tied ranks", "[stats]") {
-  auto r = ece::stats::average_ranks({10, 20, 20, 30});
+  auto r = ece::stats::averageRanks({10, 20, 20, 30});
   CHECK(r == std::vector<double>{1, 2.5, 2.5, 4});
   CHECK(ece::stats::spearman({1, 2, 3, 4}, {1, 3, 3, 9}) == Approx(0.9486832981).epsilon(1e-9));
   CHECK(ece::stats::spearman({1, 2, 3}, {3, 2, 1}) == Approx(-1.0));
@@ -27,7 +27,7 @@ TEST_CASE("logistic regression reproduces the Challenger O-ring fit", "[stats]")
   std::vector<double> t{53, 57, 58, 63, 66, 67, 67, 67, 68, 69, 70, 70,
                         70, 70, 72, 73, 75, 75, 76, 76, 78, 79, 81};
   std::vector<double> y{1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0};
-  auto f = ece::stats::fit_logistic(t, y);
+  auto f = ece::stats::fitLogistic(t, y);
   CHECK(f.converged);
   CHECK_FALSE(f.separated);
   CHECK(f.intercept == Approx(15.0429).margin(5e-4));
@@ -37,31 +37,31 @@ TEST_CASE("logistic regression reproduces the Challenger O-ring fit", "[stats]")
 }
 
 TEST_CASE("logistic regression flags separable data", "[stats]") {
-  auto f = ece::stats::fit_logistic({1, 2, 3, 4}, {0, 0, 1, 1});
+  auto f = ece::stats::fitLogistic({1, 2, 3, 4}, {0, 0, 1, 1});
   CHECK(f.separated);
-  CHECK(ece::stats::fit_logistic({1, 2, 3}, {0, 0, 0}).separated);
-  CHECK_THROWS_AS(ece::stats::fit_logistic({1, 2}, {0, 2}), std::invalid_argument);
+  CHECK(ece::stats::fitLogistic({1, 2, 3}, {0, 0, 0}).separated);
+  CHECK_THROWS_AS(ece::stats::fitLogistic({1, 2}, {0, 2}), std::invalid_argument);
 }
 
 TEST_CASE("Fisher's exact test: lady tasting tea", "[stats]") {
   // Fisher's own example: 8 cups, 4 milk-first; all 4 right p = 1/70, 3 of 4 right p = 17/70.
-  CHECK(ece::stats::fisher_exact_greater(4, 0, 0, 4) == Approx(1.0 / 70));
-  CHECK(ece::stats::fisher_exact_greater(3, 1, 1, 3) == Approx(17.0 / 70));
-  CHECK(ece::stats::fisher_exact_less(3, 1, 1, 3) == Approx(69.0 / 70));
-  CHECK(ece::stats::fisher_exact_greater(0, 5, 5, 0) == Approx(1.0));
-  CHECK_THROWS_AS(ece::stats::fisher_exact_greater(-1, 1, 1, 1), std::invalid_argument);
+  CHECK(ece::stats::fisherExactGreater(4, 0, 0, 4) == Approx(1.0 / 70));
+  CHECK(ece::stats::fisherExactGreater(3, 1, 1, 3) == Approx(17.0 / 70));
+  CHECK(ece::stats::fisherExactLess(3, 1, 1, 3) == Approx(69.0 / 70));
+  CHECK(ece::stats::fisherExactGreater(0, 5, 5, 0) == Approx(1.0));
+  CHECK_THROWS_AS(ece::stats::fisherExactGreater(-1, 1, 1, 1), std::invalid_argument);
 }
 
 TEST_CASE("Wilson interval matches Newcombe (1998)", "[stats]") {
   // Newcombe, Stat. Med. 17:857, method 3 examples.
-  auto a = ece::stats::wilson_interval(81, 263);
+  auto a = ece::stats::wilsonInterval(81, 263);
   CHECK(a.low == Approx(0.2553).margin(1e-4));
   CHECK(a.high == Approx(0.3662).margin(1e-4));
-  auto b = ece::stats::wilson_interval(15, 148);
+  auto b = ece::stats::wilsonInterval(15, 148);
   CHECK(b.low == Approx(0.0624).margin(1e-4));
   CHECK(b.high == Approx(0.1605).margin(1e-4));
-  auto c = ece::stats::wilson_interval(0, 10);
+  auto c = ece::stats::wilsonInterval(0, 10);
   CHECK(c.low == 0.0);
   CHECK(c.high == Approx(0.2775).margin(1e-4));
-  CHECK_THROWS_AS(ece::stats::wilson_interval(3, 2), std::invalid_argument);
+  CHECK_THROWS_AS(ece::stats::wilsonInterval(3, 2), std::invalid_argument);
 }

@@ -7,9 +7,9 @@
 //   b0->computeStatistics(robot);
 //   double u = b0->uncertainty(ece::belief::UncertaintySpace::Tool);   // d_Σ = sqrt(tr Σ)
 //
-// d_Σ is measured in tool-position space by default (the original's sqrt(tr Σ_ee), §2.4 of the
-// notes); UncertaintySpace::Joint uses the joint-space covariance instead (the paper's wording).
-// Covariances use the divisor n−1 and are zero for a single particle.
+// d_Σ is measured in tool-position space by default (the original implementation's
+// sqrt(tr Σ_ee)); UncertaintySpace::Joint uses the joint-space covariance instead (the paper's
+// wording). Covariances use the divisor n−1 and are zero for a single particle.
 #pragma once
 
 #include <Eigen/Core>

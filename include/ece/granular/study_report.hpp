@@ -61,7 +61,7 @@ inline StudyTally tallyStudy(const Study& s, const StudyOutput& out) {
 /// H1's logistic regression of success on N (none for other hypotheses or a single condition).
 inline std::optional<stats::LogisticFit> studyLogistic(const Study& s, const StudyTally& t) {
   if (s.name != "h1" || s.conditions.size() < 2) return std::nullopt;
-  return stats::fit_logistic(t.trial_x, t.trial_y);
+  return stats::fitLogistic(t.trial_x, t.trial_y);
 }
 
 /// The success probability the H1 fit predicts, for plotting (empty when there is no
@@ -101,7 +101,7 @@ inline nlohmann::ordered_json conditionJson(const Condition& cond,
     sim += r.sim_time;
     ss += r.sphere_steps;
   }
-  const auto ci = stats::wilson_interval(k, trials);
+  const auto ci = stats::wilsonInterval(k, trials);
   return {{"ball_mass_kg", cond.config.ball_mass},
           {"balls", cond.config.balls},
           {"dt_s", results[0].dt},
@@ -127,8 +127,8 @@ inline nlohmann::ordered_json fisherJson(const StudyTally& t) {
               ko = t.successes[static_cast<std::size_t>(2 * m + 1)],
               n = t.n[static_cast<std::size_t>(2 * m)];
     f.push_back({{"mass", m == 0 ? "light" : "heavy"},
-                 {"p_object_better", stats::fisher_exact_greater(ko, n - ko, kp, n - kp)},
-                 {"p_pile_better", stats::fisher_exact_greater(kp, n - kp, ko, n - ko)}});
+                 {"p_object_better", stats::fisherExactGreater(ko, n - ko, kp, n - kp)},
+                 {"p_pile_better", stats::fisherExactGreater(kp, n - kp, ko, n - ko)}});
   }
   return f;
 }

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "ece/io/detail/json_reader.hpp"
-#include "ece/io/surfaces.hpp"
 #include "ece/scene/scene.hpp"
+#include "ece/scene/surfaces.hpp"
 
 namespace ece::io {
 
@@ -92,7 +92,7 @@ inline scene::Scene parseScene(const Node& root, const std::string& default_name
   std::vector<scene::Surface> surfaces;
   const auto sn = root.optional("surfaces");
   if (!sn || (sn->value->is_string() && sn->string() == "auto")) {
-    surfaces = autoSurfaces(obstacles, planar);
+    surfaces = scene::autoSurfaces(obstacles, planar);
   } else if (sn->value->is_array()) {
     for (std::size_t i = 0; i < sn->size(); ++i) {
       const Node f = sn->at(i);
@@ -109,10 +109,10 @@ inline scene::Scene parseScene(const Node& root, const std::string& default_name
         s = halfSpacePlane(obstacles, it->second);
       } else if (std::holds_alternative<geometry::Box>(o.shape)) {
         const Node fn = f.child("face");
-        const int face = faceIndex(fn.string());
+        const int face = scene::faceIndex(fn.string());
         if (face < 0)
           fn.failValue("unknown face (expected \"+x\", \"-x\", \"+y\", \"-y\", \"+z\" or \"-z\")");
-        s = boxFace(obstacles, it->second, face);
+        s = scene::boxFace(obstacles, it->second, face);
       } else {
         on.failValue("surfaces can be faces of boxes or half-space planes only; obstacle is a " +
                      std::string(geometry::kindName(o.shape)));

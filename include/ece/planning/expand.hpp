@@ -30,6 +30,14 @@ struct Proposal {
   typename T::Action action{};  ///< u (its target is q_rand)
 };
 
+/// What an Expand policy provides. Every hook is required, so a misspelt one is a compile error
+/// rather than a feature silently off; a policy that wants no feedback says so with an empty one.
+///  - propose: b_near, u and q_rand (Alg. 1 lines 4–6), or nothing this iteration;
+///  - added: a vertex joined the tree (keep an index current);
+///  - feedback: how the proposal from `near` ended: `count` vertices added from index `first`
+///    (0: SIMULATE or IS_VALID failed); CEET's β, k_s and backtracking (Alg. 3 lines 11–24);
+///  - excludeFailuresAbove: vertices with more failed expansions leave NEAREST_NEIGHBOUR
+///    (−1: none); the contingent solver sets it from ContingentSettings::max_failures.
 template <class E, class T>
 concept ExpandPolicy = std::constructible_from < E,
         const typename T::Context&, const PlanningProblem<typename T::Configuration>
@@ -37,16 +45,9 @@ concept ExpandPolicy = std::constructible_from < E,
                                        belief::Rng& rng, int v) {
   { e.propose(tree, ctx, rng) } -> std::same_as<std::optional<Proposal<T>>>;
   e.added(tree, v);
+  e.feedback(tree, v, v, v);
+  e.excludeFailuresAbove(v);
 };
-
-/// Tell a stateful Expand policy (CEET: β, k_s, Alg. 3 lines 11–24) how its proposal from `near`
-/// ended: `count` vertices were added from index `first` (0: simulation or validity failed).
-/// Stateless policies (RandomExpand, CetExpand) have no feedback(); this is then a no-op.
-template <class E, class T>
-void reportExpansion(E& e, const Tree<T>& tree, int near, int first, int count) {
-  if constexpr (requires { e.feedback(tree, near, first, count); })
-    e.feedback(tree, near, first, count);
-}
 
 template <class T>
 class RandomExpand {
@@ -62,6 +63,8 @@ class RandomExpand {
         settings_(settings) {}
 
   void added(const Tree<T>& tree, int v) { nn_.add(tree[v].belief.mean); }
+  /// CERRT's expansion is stateless: no feedback.
+  void feedback(const Tree<T>&, int /*near*/, int /*first*/, int /*count*/) {}
 
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
@@ -124,7 +127,7 @@ class RandomExpand {
   }
 
   /// Drop the ids whose vertex failed more than `max_failures` expansions, unless that drops all
-  /// (the original ConCERRT excluded vertices with > 50 failures from NN, notes §3).
+  /// (the original ConCERRT excluded vertices with > 50 failures from NN).
   static void excludeFailed(const Tree<T>& tree, int max_failures,
                             std::vector<std::uint32_t>& ids) {
     const auto keep = std::count_if(ids.begin(), ids.end(), [&](std::uint32_t id) {

@@ -52,8 +52,8 @@ class CeetExpand {
   using Configuration = typename T::Configuration;
   using Robot = typename T::Robot;
   using Action = typename T::Action;
-  /// Vertices that failed more expansions leave NN (the original ConCERRT's 50, notes §3).
-  static constexpr int kMaxFailures = 50;
+  /// Vertices that failed more expansions leave NN by default (the original ConCERRT's 50).
+  static constexpr int kDefaultMaxFailures = 50;
 
   CeetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
              const PlannerSettings& settings)
@@ -71,6 +71,8 @@ class CeetExpand {
     random_.added(tree, v);
     tool_nn_.add(tree[v].belief.tool_mean);
   }
+
+  void excludeFailuresAbove(int n) { max_failures_ = n; }
 
   /// Alg. 3 lines 8–24: `count` vertices from `first` were added (0: the expansion failed).
   void feedback(const Tree<T>& tree, int /*near*/, int first, int count) {
@@ -93,7 +95,7 @@ class CeetExpand {
           in_s ? CetExpand<T>::sampleInSequence(ctx.robot(), guidance_, goal_, settings_.goal_bias,
                                                 rng)
                : random_.sampleConfiguration(rng);
-      const int near = random_.nearestNeighbour(tree, q_rand, kMaxFailures);
+      const int near = random_.nearestNeighbour(tree, q_rand, max_failures_);
       if (near < 0) return std::nullopt;
       return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};
     }
@@ -145,7 +147,7 @@ class CeetExpand {
   /// argmin γ·d_Σ/max d_Σ + (1−γ)·d_T/max d_T over the k nearest tool positions.
   int nearestNeighbour(const Tree<T>& tree, const geometry::Vec3& p) {
     tool_nn_.nearestK(p, static_cast<std::size_t>(std::max(1, settings_.k_nearest)), ids_);
-    RandomExpand<T>::excludeFailed(tree, kMaxFailures, ids_);
+    RandomExpand<T>::excludeFailed(tree, max_failures_, ids_);
     if (ids_.empty()) return -1;
     double max_t = 0.0, max_s = 0.0;
     dt_.clear();
@@ -220,8 +222,7 @@ class CeetExpand {
     Configuration q = u.from;
     for (int k = 1; k <= n; ++k) {
       q += step;
-      if (initial.empty() ? ctx.detector().touches(q)
-                          : policy::detail::touchesOutside(ctx, q, initial))
+      if (initial.empty() ? ctx.detector().touches(q) : policy::touchesOutside(ctx, q, initial))
         return true;
     }
     return false;
@@ -233,8 +234,8 @@ class CeetExpand {
     const auto cmd = policy::Slide{}.prepare(ctx, u);
     if (cmd.steps.empty()) return -1;
     Configuration q = u.from;
-    if (!policy::detail::projectToPlane(ctx, q, u.slide_body, u.plane_normal, u.plane_point,
-                                        0.5 * ctx.settings().margin))
+    if (!policy::projectToPlane(ctx, q, u.slide_body, u.plane_normal, u.plane_point,
+                                0.5 * ctx.settings().margin))
       return -1;
     for (const auto& dq : cmd.steps) {
       q += dq;
@@ -258,6 +259,7 @@ class CeetExpand {
   std::vector<double> dt_;
   std::vector<int> faces_;
   geometry::Vec3 last_sample_ = geometry::Vec3::Zero();
+  int max_failures_ = kDefaultMaxFailures;
 };
 
 }  // namespace ece::planning

@@ -8,8 +8,9 @@
 //   ece::planning::CetExpand<T> e(ctx, problem, settings);
 //   auto q = e.sampleConfiguration(rng);   // goal with prob. goal_bias, else tool ∈ S
 //
-// Sampling (RANDOM_CONFIG, Alg. 1 line 4, restricted): the planar gripper's tool is (q0, q1) plus
-// a fixed offset, so a point drawn uniformly in ∪ S maps to q exactly. Other robots draw uniform
+// Sampling (RANDOM_CONFIG, Alg. 1 line 4, restricted): a planar robot's tool fixes q (the
+// gripper's tool is (q0, q1) plus a fixed offset), so a point drawn uniformly in ∪ S maps to q
+// exactly through Robot::configurationAtTool. Other robots draw uniform
 // configurations and keep the first whose tool is in S (at most `kRejectionAttempts`); when none
 // is, the last draw is pulled by Jacobian steps (steerTool) toward a uniform point of ∪ S, which
 // keeps the draw's null-space randomness without inverse kinematics. Nearest neighbour and action
@@ -21,7 +22,6 @@
 #pragma once
 
 #include <optional>
-#include <type_traits>
 
 #include "ece/planning/expand.hpp"
 #include "ece/planning/guidance.hpp"
@@ -34,8 +34,10 @@ class CetExpand {
   using Configuration = typename T::Configuration;
   using Robot = typename T::Robot;
   static constexpr int kRejectionAttempts = 64;
-  /// Vertices that failed more expansions leave NN (the original ConCERRT's 50, notes §3).
-  static constexpr int kMaxFailures = 50;
+  /// Robots whose tool position fixes q (Robot::configurationAtTool answers) sample S exactly.
+  static constexpr bool kExactToolInverse = Robot::kPlanar;
+  /// Vertices that failed more expansions leave NN by default (the original ConCERRT's 50).
+  static constexpr int kDefaultMaxFailures = 50;
 
   CetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
             const PlannerSettings& settings)
@@ -46,11 +48,14 @@ class CetExpand {
         goal_bias_(settings.goal_bias) {}
 
   void added(const Tree<T>& tree, int v) { random_.added(tree, v); }
+  /// CET's expansion is stateless: no feedback.
+  void feedback(const Tree<T>&, int /*near*/, int /*first*/, int /*count*/) {}
+  void excludeFailuresAbove(int n) { max_failures_ = n; }
 
   std::optional<Proposal<T>> propose(const Tree<T>& tree, const typename T::Context& ctx,
                                      belief::Rng& rng) {
     const Configuration q_rand = sampleConfiguration(rng);
-    const int near = random_.nearestNeighbour(tree, q_rand, kMaxFailures);
+    const int near = random_.nearestNeighbour(tree, q_rand, max_failures_);
     if (near < 0) return std::nullopt;
     return Proposal<T>{near, random_.selectAction(tree[near], q_rand, ctx, rng)};
   }
@@ -66,11 +71,8 @@ class CetExpand {
                                         const Configuration& goal, double goal_bias,
                                         belief::Rng& rng) {
     if (belief::uniform01(rng) < goal_bias) return goal;
-    if constexpr (std::is_same_v<Robot, robot::PlanarGripper>) {
-      const geometry::Vec3 p = g.sampleInSequence(rng) - robot.toolOffset();
-      return Configuration(p.x(), p.y())
-          .cwiseMax(robot.lowerLimits())
-          .cwiseMin(robot.upperLimits());
+    if constexpr (kExactToolInverse) {
+      return *robot.configurationAtTool(g.sampleInSequence(rng));
     } else {
       Configuration q;
       for (int a = 0; a < kRejectionAttempts; ++a) {
@@ -96,6 +98,7 @@ class CetExpand {
   const Robot* robot_;
   Configuration goal_;
   double goal_bias_;
+  int max_failures_ = kDefaultMaxFailures;
 };
 
 }  // namespace ece::planning

@@ -21,7 +21,7 @@
 
 #include "ece/belief/random.hpp"
 #include "ece/planning/settings.hpp"
-#include "ece/robot/planar_gripper.hpp"
+#include "ece/robot/robot.hpp"
 #include "ece/workspace/robot_wavefront.hpp"
 
 namespace ece::planning {

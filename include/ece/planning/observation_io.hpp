@@ -115,8 +115,7 @@ inline double observationDistance(const sensing::TactileSensor&, std::uint64_t a
   return static_cast<double>(std::popcount(a ^ b));
 }
 
-inline double keyedDistance(const sensing::detail::KeyedNormals& a,
-                            const sensing::detail::KeyedNormals& b) {
+inline double keyedDistance(const sensing::KeyedNormals& a, const sensing::KeyedNormals& b) {
   std::uint32_t used = 0;
   double d = 0.0;
   for (const auto& x : a) {

@@ -31,12 +31,17 @@ struct Cell {
   double probability = 1.0;
 };
 
+/// What a Partition policy provides: whether it is conformant, and IS_VALID with splitting.
 template <class P, class T>
 concept PartitionPolicy = requires(const P& p, const typename T::Sensor& s, typename T::Belief& b,
                                    double eps, std::vector<Cell<T>>& out) {
   { P::kConformant } -> std::convertible_to<bool>;
   p.split(s, b, eps, out);
 };
+
+/// A conformant partition keeps one cell or none: the planner runs Algorithm 1.
+template <class P, class T>
+concept ConformantPartition = PartitionPolicy<P, T> && P::kConformant;
 
 /// Conformant validity, no partitioning (CERRT).
 template <class T>
@@ -66,18 +71,27 @@ enum class SmallParts {
   Drop,   ///< it is removed and its mass is lost to P(π) (the original's per-cluster check)
 };
 
-/// Limits of contingent partitioning (notes §3.1; the original's K_contingency_limit and 10 %).
+/// Limits of contingent partitioning (the original implementation's K_contingency_limit and 10 %).
 struct PartitionSettings {
   double probability_floor = 0.1;  ///< parts with a smaller share do not split off
   int branching_limit = 5;         ///< K: Σ(#parts − 1) accumulated along a root → leaf path
   SmallParts small_parts = SmallParts::Merge;
 };
 
+/// A contingent partition splits by observation: the planner runs Algorithm 2, which also
+/// reads and sets its limits and refills each part to N particles.
+template <class P, class T>
+concept ContingentPartition = PartitionPolicy<P, T> && !P::kConformant &&
+                              requires(P & p, Cell<T>& c, int n, belief::Rng& rng) {
+  { p.settings } -> std::convertible_to<PartitionSettings&>;
+  P::refill(c, n, rng);
+};
+
 /// Contingent validity (ConCERRT, paper §5.2): b_new is split by observation into parts.
 /// A part's probability is its share of b_new's particles, p(b_i | b_near, u) ≈ |Q(b_i)|/N.
 /// Tactile observations are clustered by the exact set of touching patches, force observations
 /// by normals within 15° (`sensor.same`, greedy against each part's first particle). A part below
-/// the floor does not split off ("a branch under 10 % stops the split", notes §3.1): by default
+/// the floor does not split off (the original's "a branch under 10 % stops the split"): by default
 /// its particles stay with the kept part whose observation is closest — the branch execution
 /// follows when it observes that contact state (PolicyGraph::next) — so no mass is lost.
 /// Parts keep their own particles; `refill` tops them up to N.

@@ -1,9 +1,9 @@
-// ece/planning/plan_io.hpp — plans and trees as JSON (nlohmann ordered_json).
+// ece/planning/plan_io.hpp — actions, vectors and belief summaries as JSON (nlohmann ordered_json).
 //
 // Usage:
-//   nlohmann::ordered_json plan = ece::planning::planJson(planner);     // actions root → goal
-//   nlohmann::ordered_json tree = ece::planning::treeJson(planner);     // every vertex and edge
+//   nlohmann::ordered_json a = ece::planning::actionJson(u);           // one action
 //   auto u = ece::planning::actionFromJson<R>(plan["steps"][0]);        // for `ece execute`
+//   (whole plans and trees: app/plan_json.hpp)
 //
 // A plan step is an action (type, nominal start `from`, commanded `target`, and for slides the
 // surface slid on), the event expected to end it, and the observation expected after it.
@@ -96,60 +96,6 @@ Json beliefSummaryJson(const Vertex<T>& v) {
           {"d_sigma_tool", v.belief.uncertainty(belief::UncertaintySpace::Tool)},
           {"d_sigma_joint", v.belief.uncertainty(belief::UncertaintySpace::Joint)},
           {"particles", v.belief.size()}};
-}
-
-/// The solution as a sequence of actions (empty "steps" when unsolved).
-template <class P>
-Json planJson(const P& planner) {
-  Json j;
-  j["schema_version"] = 1;
-  j["status"] = std::string(statusName(planner.status()));
-  j["seed"] = planner.problem().seed;
-  j["goal"] = {{"configuration", vectorJson(planner.problem().goal)},
-               {"tolerance", planner.problem().goal_tolerance}};
-  Json steps = Json::array();
-  const auto path = planner.solutionPath();
-  const auto& tree = planner.tree();
-  if (!path.empty()) j["start"] = beliefSummaryJson(tree[path.front()]);
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const auto& v = tree[path[i]];
-    Json s = actionJson(v.action);
-    s["ends_with"] = std::string(policy::stopEventName(v.event));
-    s["expected_observation"] = planner.sensor().toJson(v.observation);
-    s["belief"] = beliefSummaryJson(v);
-    steps.push_back(std::move(s));
-  }
-  j["steps"] = std::move(steps);
-  return j;
-}
-
-/// Every vertex (belief summary and particles) and edge (parent, action).
-template <class P>
-Json treeJson(const P& planner) {
-  Json vs = Json::array();
-  const auto& tree = planner.tree();
-  for (std::size_t i = 0; i < tree.size(); ++i) {
-    const auto& v = tree[static_cast<int>(i)];
-    Json j = beliefSummaryJson(v);
-    j["id"] = i;
-    j["parent"] = v.parent;
-    j["goal"] = v.is_goal;
-    j["covariance_trace"] = v.belief.covariance.trace();
-    j["observation"] = planner.sensor().toJson(v.observation);
-    if (v.parent >= 0) {
-      j["edge"] = actionJson(v.action);
-      j["edge"]["ends_with"] = std::string(policy::stopEventName(v.event));
-    }
-    Json ps = Json::array();
-    for (const auto& p : v.belief.particles) {
-      Json bodies = Json::array();
-      for (const auto& c : p.contacts) bodies.push_back(c.body);
-      ps.push_back({{"q", vectorJson(p.q)}, {"contact_bodies", bodies}, {"valid", p.valid}});
-    }
-    j["particle_list"] = std::move(ps);
-    vs.push_back(std::move(j));
-  }
-  return {{"schema_version", 1}, {"vertices", std::move(vs)}};
 }
 
 }  // namespace ece::planning

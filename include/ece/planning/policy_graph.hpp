@@ -13,7 +13,7 @@
 // target is an open node (a contingency not yet solved), another connected node (the belief
 // was found inside it, reusing a solved contingency), or a goal node. P(π) is the particle mass
 // that reaches a goal node: P(goal) = 1, P(open) = 0, P(b) = Σ_o p_o·P(target_o) — the sum over
-// solved leaves of the product of transition probabilities along each path (notes §3.2). The
+// solved leaves of the product of transition probabilities along each path (paper §5.2). The
 // graph stays acyclic: the planner never connects a belief to one of its own ancestors.
 #pragma once
 

@@ -1,35 +1,35 @@
 // ece/planning/settings.hpp — what a belief-space planner is asked to solve, and how.
 //
 // Usage:
-//   ece::planning::PlannerSettings s = ece::planning::settingsFrom(problem.params);
-//   s.gamma_nn = 0.5;                         // decouple the two uses of γ (notes §7)
+//   ece::planning::PlannerSettings s;            // app::plannerConfiguration reads a file's
+//   s.gamma_nn = 0.5;                         // decouple the two uses of γ
 //   ece::planning::PlanningProblem<R> p{q0, sigma_init, q_goal, eps_goal, seed};
 #pragma once
 
 #include <cstdint>
 
 #include "ece/belief/belief.hpp"
-#include "ece/scene/problem.hpp"
+#include "ece/core/defaults.hpp"
 
 namespace ece::planning {
 
 /// How the NN score normalises d_Σ and d_q (paper §4.2).
 enum class NnNormalization {
   Candidates,  ///< by the maxima over the k candidates of this query (default)
-  RunningMax,  ///< by the running maxima over the whole solve (the original, notes §2.4)
+  RunningMax,  ///< by the running maxima over the whole solve (the original implementation)
 };
 
 struct PlannerSettings {
-  int particles = 20;               ///< N
-  double step = 0.005;              ///< δ
-  double gamma_nn = 0.3;            ///< γ in NEAREST_NEIGHBOUR
-  double gamma_action = 0.3;        ///< γ in SELECT_ACTION (paper: the same γ)
-  double goal_bias = 0.1;           ///< P(q_rand = q_goal)
-  double epsilon = 0.0;             ///< ε of Eq. 1
-  int k_nearest = 16;               ///< kd-tree candidates re-scored with the combined metric
-  double margin = 1e-3;             ///< contact security margin
-  int min_steps = 5;                ///< shorter tree extensions fail (the original's 5)
-  double guarded_max_length = 0.0;  ///< guarded/slide cap in joint units (0: 10/δ steps)
+  int particles = 20;                    ///< N
+  double step = core::kDefaultStep;      ///< δ
+  double gamma_nn = 0.3;                 ///< γ in NEAREST_NEIGHBOUR
+  double gamma_action = 0.3;             ///< γ in SELECT_ACTION (paper: the same γ)
+  double goal_bias = 0.1;                ///< P(q_rand = q_goal)
+  double epsilon = 0.0;                  ///< ε of Eq. 1
+  int k_nearest = 16;                    ///< kd-tree candidates re-scored with the combined metric
+  double margin = core::kDefaultMargin;  ///< contact security margin
+  int min_steps = 5;                     ///< shorter tree extensions fail (the original's 5)
+  double guarded_max_length = 0.0;       ///< guarded/slide cap in joint units (0: 10/δ steps)
   belief::UncertaintySpace uncertainty_space = belief::UncertaintySpace::Tool;
   NnNormalization nn_normalization = NnNormalization::Candidates;
   double beta_init = 0.1;        ///< β_init (CEET, Alg. 3 line 4)
@@ -47,18 +47,5 @@ struct PlanningProblem {
   double goal_tolerance = 0.1;                       ///< ε_goal (tool position)
   std::uint64_t seed = 1;
 };
-
-inline PlannerSettings settingsFrom(const scene::PlannerParams& p) {
-  PlannerSettings s;
-  s.particles = p.particles;
-  s.step = p.step;
-  s.gamma_nn = s.gamma_action = p.gamma;
-  s.goal_bias = p.goal_bias;
-  s.epsilon = p.epsilon;
-  s.guarded_max_length = p.guarded_max_length;
-  s.beta_init = p.beta_init;
-  s.alpha = p.alpha;
-  return s;
-}
 
 }  // namespace ece::planning

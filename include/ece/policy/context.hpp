@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "ece/belief/particle.hpp"
-#include "ece/planning/termination.hpp"
+#include "ece/core/defaults.hpp"
+#include "ece/core/termination.hpp"
 #include "ece/policy/noise.hpp"
 #include "ece/robot/robot.hpp"
 #include "ece/scene/scene.hpp"
@@ -23,8 +24,9 @@
 namespace ece::policy {
 
 struct SimulationSettings {
-  double step = 0.005;   ///< δ, joint-space step length
-  double margin = 1e-3;  ///< contact security margin (touching = distance <= margin)
+  double step = core::kDefaultStep;  ///< δ, joint-space step length
+  double margin =
+      core::kDefaultMargin;  ///< contact security margin (touching = distance <= margin)
   /// Contact back-off precision in units of δ. Ends touch (distance <= margin) without
   /// penetrating while tol·L < margin, L the largest body speed per unit joint motion
   /// (gripper 1, WAM about 1.3): 0.02δ is 2e-4 there, ~5 halvings instead of 14 at 1e-4.
@@ -64,7 +66,7 @@ class SimulationContext {
   SimulationSettings& settings() { return settings_; }
   const sensing::ContactDetector<R>& detector() const { return detector_; }
 
-  void setTermination(const planning::PlannerTerminationCondition* ptc) { ptc_ = ptc; }
+  void setTermination(const core::PlannerTerminationCondition* ptc) { ptc_ = ptc; }
   /// Polled by long loops; a fired condition aborts the simulation in progress.
   bool shouldStop() const { return ptc_ != nullptr && (*ptc_)(); }
 
@@ -94,7 +96,7 @@ class SimulationContext {
   Noise noise_;
   SimulationSettings settings_;
   sensing::ContactDetector<R> detector_;
-  const planning::PlannerTerminationCondition* ptc_ = nullptr;
+  const core::PlannerTerminationCondition* ptc_ = nullptr;
   mutable std::vector<geometry::Pose> links_;
   mutable std::vector<geometry::Pose> body_poses_;
   mutable std::vector<scene::BodyContact> pairs_;

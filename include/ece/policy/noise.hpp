@@ -9,7 +9,7 @@
 // with |δq| the Euclidean norm of the step's joint displacement. Per-step draws add up to
 // variance |Δq|·σ² over a straight motion of length |Δq|, i.e. the same as one draw for the
 // whole motion, so the result does not depend on δ.
-// GainErrorNoise (the original, notes §2.6): one ε ~ N(0, σ²) per particle per action; each
+// GainErrorNoise (the original implementation): one ε ~ N(0, σ²) per particle per action; each
 // joint moves (1 + ε_i) times its command (a systematic gain error).
 // AnyNoise picks one of them at run time (problem files name the model).
 #pragma once

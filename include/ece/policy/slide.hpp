@@ -30,8 +30,6 @@ struct SlideCommand {
   bool guarded = false;
 };
 
-namespace detail {
-
 /// The point of a placed shape furthest along −n (its lowest point over a plane with normal n).
 inline geometry::Vec3 supportPoint(const geometry::Shape& s, const geometry::Pose& X,
                                    const geometry::Vec3& n) {
@@ -59,16 +57,6 @@ inline geometry::Vec3 supportPoint(const geometry::Shape& s, const geometry::Pos
       s);
 }
 
-/// Damped least-squares solve of the 3 × Dof linear Jacobian: q̇ = Jᵀ(JJᵀ + λ²I)⁻¹v, the
-/// pseudo-inverse away from singularities and bounded near them (and for planar robots, whose
-/// z row is zero).
-template <int Dof>
-Eigen::Matrix<double, Dof, 1> solveLinear(const Eigen::Matrix<double, 3, Dof>& J,
-                                          const geometry::Vec3& v, double lambda = 1e-4) {
-  const geometry::Mat3 A = J * J.transpose() + lambda * lambda * geometry::Mat3::Identity();
-  return J.transpose() * A.ldlt().solve(v);
-}
-
 /// Move q so that `body`'s lowest point along −n sits `gap` above the plane (n, p0): Newton
 /// steps on the one-row constraint n·J q̇ = −d. Returns false near a singularity.
 template <class Ctx>
@@ -87,6 +75,18 @@ bool projectToPlane(const Ctx& ctx, typename Ctx::Configuration& q, int body,
     q -= (d / aa) * a.transpose();
   }
   return true;
+}
+
+namespace detail {
+
+/// Damped least-squares solve of the 3 × Dof linear Jacobian: q̇ = Jᵀ(JJᵀ + λ²I)⁻¹v, the
+/// pseudo-inverse away from singularities and bounded near them (and for planar robots, whose
+/// z row is zero).
+template <int Dof>
+Eigen::Matrix<double, Dof, 1> solveLinear(const Eigen::Matrix<double, 3, Dof>& J,
+                                          const geometry::Vec3& v, double lambda = 1e-4) {
+  const geometry::Mat3 A = J * J.transpose() + lambda * lambda * geometry::Mat3::Identity();
+  return J.transpose() * A.ldlt().solve(v);
 }
 
 /// The contact of `p` on `body` whose normal is closest to `n`, or nullptr.

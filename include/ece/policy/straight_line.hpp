@@ -37,6 +37,15 @@ struct LineCommand {
   bool guarded = false;
 };
 
+/// True when the configuration touches through a pair outside `allowed`.
+template <class Ctx>
+bool touchesOutside(const Ctx& ctx, const typename Ctx::Configuration& q,
+                    const belief::ContactList& allowed) {
+  for (const auto& c : ctx.touchingPairs(q))
+    if (!belief::hasPair(allowed, c.body, c.obstacle)) return true;
+  return false;
+}
+
 namespace detail {
 
 /// Marks a simulated motion failed with `e` (the particle leaves the belief's valid set).
@@ -66,15 +75,6 @@ Simulated<typename Ctx::Robot> finishCommanded(const Ctx& ctx, Simulated<typenam
   if (guarded) return failWith(out, StopEvent::Cap);
   if (out.steps < ctx.settings().min_steps) return failWith(out, StopEvent::Invalid);
   return stopAt(ctx, out, StopEvent::Target);
-}
-
-/// True when the configuration touches through a pair outside `allowed`.
-template <class Ctx>
-bool touchesOutside(const Ctx& ctx, const typename Ctx::Configuration& q,
-                    const belief::ContactList& allowed) {
-  for (const auto& c : ctx.touchingPairs(q))
-    if (!belief::hasPair(allowed, c.body, c.obstacle)) return true;
-  return false;
 }
 
 /// Smallest s in (0, 1] such that `hit(q + s·dq)`, given hit(q + dq) and !hit(q), to within

@@ -29,6 +29,8 @@ namespace ece::robot {
 class PlanarGripper {
  public:
   static constexpr int kDof = 2;
+  /// The tool moves in the x–y plane; q is its position (up to the tool offset).
+  static constexpr bool kPlanar = true;
   using Configuration = Eigen::Vector2d;
   using Jacobian = Eigen::Matrix<double, 6, 2>;
 
@@ -81,6 +83,11 @@ class PlanarGripper {
   const SelfCollisionPairs& selfCollisionPairs() const { return pairs_; }
   /// World position of the tool frame at q = 0.
   const geometry::Vec3& toolOffset() const { return offset_; }
+  /// q = the tool's (x, y) less the tool offset, clamped to the limits (exact inverse).
+  std::optional<Configuration> configurationAtTool(const geometry::Vec3& p) const {
+    const geometry::Vec3 q = p - offset_;
+    return Configuration(q.x(), q.y()).cwiseMax(lower_).cwiseMin(upper_);
+  }
 
   geometry::Pose toolPose(const Configuration& q) const {
     geometry::Pose X = geometry::Pose::Identity();

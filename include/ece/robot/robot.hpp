@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <concepts>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -56,6 +57,13 @@ concept Robot = requires(const R& r, const typename R::Configuration& q, int lin
   /// World pose of every body, out.size() == bodies().size().
   r.bodyPoses(q, out);
   { r.selfCollisionPairs() } -> std::convertible_to<const SelfCollisionPairs&>;
+  // Customisation points: what generic code (workspace guidance, CET's sampling) may exploit.
+  /// A planar Cartesian robot: its tool moves in the world x–y plane, the joint box is its
+  /// reach and configurationAtTool is exact (the planar gripper problems).
+  { R::kPlanar } -> std::convertible_to<bool>;
+  /// The configuration whose tool is at p, within the limits, when the tool position fixes q
+  /// (a Cartesian robot); std::nullopt when only an iterative inverse exists.
+  { r.configurationAtTool(p) } -> std::same_as<std::optional<typename R::Configuration>>;
 };
 
 /// True when every joint is inside its limits (inclusive).

@@ -72,6 +72,7 @@ class SerialChain {
 
  public:
   static constexpr int kDof = Dof;
+  static constexpr bool kPlanar = false;
   using Configuration = Eigen::Matrix<double, Dof, 1>;
   using Jacobian = Eigen::Matrix<double, 6, Dof>;
 
@@ -148,6 +149,11 @@ class SerialChain {
   }
 
   /// World pose of the tool frame (TCP).
+  /// No closed-form inverse: CET pulls its draws toward S with Jacobian steps instead.
+  std::optional<Configuration> configurationAtTool(const geometry::Vec3&) const {
+    return std::nullopt;
+  }
+
   geometry::Pose toolPose(const Configuration& q) const {
     std::array<geometry::Pose, Dof + 1> X;
     forward(q, X.data());

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <string>
 
+#include "ece/core/defaults.hpp"
 #include "ece/scene/scene.hpp"
 
 namespace ece::scene {
@@ -40,14 +41,14 @@ struct GoalSpec {
 };
 
 struct PlannerParams {
-  int particles = 20;        ///< N
-  double step = 0.005;       ///< δ, joint-space simulation step
-  double gamma = 0.3;        ///< γ: uncertainty weight in NN and action choice
-  double beta_init = 0.1;    ///< β_init (CEET)
-  double alpha = 0.1;        ///< α, rate of β increase (CEET)
-  double goal_bias = 0.1;    ///< probability of sampling the goal
-  double epsilon = 0.0;      ///< ε of Eq. 1: admissible invalid-particle fraction
-  double time_limit = 30.0;  ///< seconds
+  int particles = 20;                ///< N
+  double step = core::kDefaultStep;  ///< δ, joint-space simulation step
+  double gamma = 0.3;                ///< γ: uncertainty weight in NN and action choice
+  double beta_init = 0.1;            ///< β_init (CEET)
+  double alpha = 0.1;                ///< α, rate of β increase (CEET)
+  double goal_bias = 0.1;            ///< probability of sampling the goal
+  double epsilon = 0.0;              ///< ε of Eq. 1: admissible invalid-particle fraction
+  double time_limit = 30.0;          ///< seconds
   std::int64_t max_iterations = 1'000'000;
   std::uint64_t seed = 1;
   double guarded_max_length = 0.0;      ///< cap of a guarded move in joint units (0: 10/δ steps)

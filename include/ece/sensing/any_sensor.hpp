@@ -1,13 +1,12 @@
 // ece/sensing/any_sensor.hpp — a sensor model chosen at run time (problem files name one).
 //
 // Usage:
-//   ece::sensing::AnySensor s = ece::sensing::makeSensor(problem.sensor);
+//   ece::sensing::AnySensor s{ece::sensing::ForceSensor{}};   // app::makeSensor(kind) from a file
 //   auto o = s.observe(p.contacts);   // a variant over the three observation types
 #pragma once
 
 #include <variant>
 
-#include "ece/scene/problem.hpp"
 #include "ece/sensing/contact_sensors.hpp"
 
 namespace ece::sensing {
@@ -54,17 +53,6 @@ struct AnySensor {
     }
   }
 };
-
-inline AnySensor makeSensor(scene::SensorKind kind) {
-  switch (kind) {
-    case scene::SensorKind::Force:
-      return {ForceSensor{}};
-    case scene::SensorKind::Oracle:
-      return {OracleSensor{}};
-    default:
-      return {TactileSensor{}};
-  }
-}
 
 static_assert(SensorModel<AnySensor>);
 

@@ -52,8 +52,6 @@ struct TactileSensor {
   }
 };
 
-namespace detail {
-
 /// A contact observation keyed by `key` (robot body, or body and surface), with its normal.
 struct KeyedNormal {
   int body = -1;
@@ -61,6 +59,8 @@ struct KeyedNormal {
   geometry::Vec3 normal = geometry::Vec3::Zero();
 };
 using KeyedNormals = belief::InlineVector<KeyedNormal, belief::kMaxContacts>;
+
+namespace detail {
 
 /// Same multiset of keys, each matched to a normal within tolerance (greedy one-to-one).
 inline bool sameKeyed(const KeyedNormals& a, const KeyedNormals& b) {
@@ -84,7 +84,7 @@ inline bool sameKeyed(const KeyedNormals& a, const KeyedNormals& b) {
 
 /// O_force(q) = {(sensor_i, n_i)}; observations differ when normals differ by more than 15°.
 struct ForceSensor {
-  using Observation = detail::KeyedNormals;
+  using Observation = KeyedNormals;
   const char* name() const { return "force"; }
   Observation observe(const belief::ContactList& c) const {
     Observation o;
@@ -102,7 +102,7 @@ struct ForceSensor {
 /// O_oracle(q) = {(surface_robot, surface_EC, n)}: the robot body, the environment surface
 /// (the obstacle, encoded −1 − obstacle, when no listed surface matches) and the normal.
 struct OracleSensor {
-  using Observation = detail::KeyedNormals;
+  using Observation = KeyedNormals;
   const char* name() const { return "oracle"; }
   Observation observe(const belief::ContactList& c) const {
     Observation o;

@@ -1,7 +1,7 @@
 // ece/stats/logistic.hpp — one-predictor logistic regression fitted by Newton's method (IRLS).
 //
 // Usage:
-//   auto fit = ece::stats::fit_logistic(x, y);      // y in {0,1}
+//   auto fit = ece::stats::fitLogistic(x, y);      // y in {0,1}
 //   double p = fit.predict(12.0);                    // sigmoid(b0 + b1 * 12)
 //
 // The paper's §7 H1 fits roll success against pile cardinality with this model.
@@ -28,14 +28,14 @@ struct LogisticFit {
   double predict(double x) const { return 1.0 / (1.0 + std::exp(-(intercept + slope * x))); }
 };
 
-inline LogisticFit fit_logistic(const std::vector<double>& x, const std::vector<double>& y,
-                                int max_iterations = 100, double tolerance = 1e-10) {
+inline LogisticFit fitLogistic(const std::vector<double>& x, const std::vector<double>& y,
+                               int max_iterations = 100, double tolerance = 1e-10) {
   if (x.size() != y.size() || x.empty())
-    throw std::invalid_argument("fit_logistic: x and y need equal non-zero size, got " +
+    throw std::invalid_argument("fitLogistic: x and y need equal non-zero size, got " +
                                 std::to_string(x.size()) + " and " + std::to_string(y.size()));
   for (double v : y)
     if (v != 0.0 && v != 1.0)
-      throw std::invalid_argument("fit_logistic: y must be 0 or 1, got " + std::to_string(v));
+      throw std::invalid_argument("fitLogistic: y must be 0 or 1, got " + std::to_string(v));
   LogisticFit f;
   double ysum = 0;
   for (double v : y) ysum += v;

@@ -18,7 +18,7 @@
 namespace ece::stats {
 
 /// Ranks 1..n; tied values get the mean of the ranks they span.
-inline std::vector<double> average_ranks(const std::vector<double>& v) {
+inline std::vector<double> averageRanks(const std::vector<double>& v) {
   std::vector<std::size_t> idx(v.size());
   std::iota(idx.begin(), idx.end(), 0);
   std::stable_sort(idx.begin(), idx.end(),
@@ -56,7 +56,7 @@ inline double spearman(const std::vector<double>& x, const std::vector<double>& 
   if (x.size() != y.size())
     throw std::invalid_argument("spearman: sizes differ (" + std::to_string(x.size()) + " vs " +
                                 std::to_string(y.size()) + ")");
-  return pearson(average_ranks(x), average_ranks(y));
+  return pearson(averageRanks(x), averageRanks(y));
 }
 
 }  // namespace ece::stats

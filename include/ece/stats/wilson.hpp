@@ -1,7 +1,7 @@
 // ece/stats/wilson.hpp — Wilson score interval for a binomial proportion.
 //
 // Usage:
-//   auto ci = ece::stats::wilson_interval(7, 50);   // 95 % by default
+//   auto ci = ece::stats::wilsonInterval(7, 50);   // 95 % by default
 //   // ci.low, ci.high
 //
 // Used for every success rate in the §7 tables; unlike the Wald interval it stays inside
@@ -19,9 +19,9 @@ struct Interval {
   double high = 0.0;
 };
 
-inline Interval wilson_interval(int successes, int trials, double z = 1.959963984540054) {
+inline Interval wilsonInterval(int successes, int trials, double z = 1.959963984540054) {
   if (trials <= 0 || successes < 0 || successes > trials)
-    throw std::invalid_argument("wilson_interval: need 0 <= successes <= trials, trials > 0; got " +
+    throw std::invalid_argument("wilsonInterval: need 0 <= successes <= trials, trials > 0; got " +
                                 std::to_string(successes) + "/" + std::to_string(trials));
   const double n = trials, p = successes / n, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);

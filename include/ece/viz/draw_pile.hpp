@@ -126,7 +126,7 @@ inline std::string ratePlot(const std::string& title, const std::string& xlabel,
   const Style interval = style("none", "#f9a825", 2);
   for (std::size_t i = 0; i < t.xs.size(); ++i) {
     const double x = categorical ? static_cast<double>(i) : t.xs[i], cap = 5 / s;
-    const auto ci = stats::wilson_interval(t.successes[i], t.n[i]);
+    const auto ci = stats::wilsonInterval(t.successes[i], t.n[i]);
     c.line(at(x, ci.low), at(x, ci.high), interval);
     c.line(at(x - cap, ci.low), at(x + cap, ci.low), interval);
     c.line(at(x - cap, ci.high), at(x + cap, ci.high), interval);

@@ -7,9 +7,10 @@
 //                                                /*goal_tolerance=*/0.1, /*seed=*/1);
 //   auto w = ece::workspace::computeWavefront(scene, start_tool, goal_tool, wp);
 //
-// The 2-DOF planar gripper's tool reach is its joint box (q is the palm centre), so the spheres
-// are discs in the tool plane clipped to the joint limits. Other robots work in an open scene:
-// the box is the scene bounds grown to hold start and goal, plus 0.3 on every side.
+// A planar robot's (R::kPlanar, the 2-DOF gripper) tool reach is its joint box (q is the palm
+// centre), so the spheres are discs in the tool plane clipped to the joint limits. Other robots
+// work in an open scene: the box is the scene bounds grown to hold start and goal, plus 0.3 on
+// every side.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,7 @@ WavefrontParams wavefrontParamsFor(const R& robot, const scene::Scene& scene, co
   wp.priority = WavefrontPriority::GreedyDistance;
   wp.samples = 100;
   geometry::Aabb box = scene.bounds();
-  if constexpr (R::kDof == 2) {
+  if constexpr (R::kPlanar) {
     wp.planar = true;
     wp.min_radius = 0.05;
     box.min.template head<2>() = robot.lowerLimits();

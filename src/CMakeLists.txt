@@ -1,0 +1,46 @@
+# ece::app — the application layer, compiled once: solving a problem file with a named planner,
+# executing plans and policies, plan/policy JSON. The planners of the bundled robots are
+# explicitly instantiated here, one generated source per robot × variant so that they build in
+# parallel; app/instances.hpp declares them `extern template` for every other translation unit.
+
+# <name>=<robot type>
+set(ECE_APP_ROBOTS
+    "gripper=::ece::robot::PlanarGripper"
+    "wam=::ece::robot::BarrettWam")
+# <name>=<variant tag>,<solver>,<expand>,<partition>
+set(ECE_APP_VARIANTS
+    "cerrt=CerrtVariant,ConformantSolver,RandomExpand,NoPartition"
+    "cet=CetVariant,ConformantSolver,CetExpand,NoPartition"
+    "ceet=CeetVariant,ConformantSolver,CeetExpand,NoPartition"
+    "concerrt=ConCerrtVariant,ContingentSolver,RandomExpand,ContactPartition"
+    "concerrt_strict=ConCerrtStrictVariant,ContingentSolver,RandomExpand,StrictContactPartition"
+    "concet=ConCetVariant,ContingentSolver,CetExpand,ContactPartition"
+    "conceet=ConCeetVariant,ContingentSolver,CeetExpand,ContactPartition")
+
+set(_ece_app_generated)
+foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
+  string(REPLACE "=" ";" _r "${_robot_entry}")
+  list(GET _r 0 _robot_name)
+  list(GET _r 1 ROBOT)
+  set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_belief_space.cpp")
+  configure_file(app/belief_space.cpp.in "${_file}" @ONLY)
+  list(APPEND _ece_app_generated "${_file}")
+  foreach(_variant_entry IN LISTS ECE_APP_VARIANTS)
+    string(REPLACE "=" ";" _v "${_variant_entry}")
+    list(GET _v 0 _variant_name)
+    list(GET _v 1 _fields)
+    string(REPLACE "," ";" _fields "${_fields}")
+    list(GET _fields 0 VARIANT)
+    list(GET _fields 1 SOLVER)
+    list(GET _fields 2 EXPAND)
+    list(GET _fields 3 PARTITION)
+    set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_${_variant_name}.cpp")
+    configure_file(app/instance.cpp.in "${_file}" @ONLY)
+    list(APPEND _ece_app_generated "${_file}")
+  endforeach()
+endforeach()
+
+add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp ${_ece_app_generated})
+add_library(ece::app ALIAS ece_app)
+target_link_libraries(ece_app PUBLIC ece PRIVATE $<BUILD_INTERFACE:ece_warnings>)
+set_target_properties(ece_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,1 @@
+ece_add_test(app_problem_settings test_problem_settings.cpp)

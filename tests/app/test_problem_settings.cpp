@@ -1,0 +1,117 @@
+// Every field of a problem file's "planner" object reaches the solver that reads it: changing
+// the field in the file changes what the solver sees (app::plannerConfiguration is the table;
+// docs/problem-format.md lists it). A field parsed and then dropped fails its row here.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include "ece/app/problem_setup.hpp"
+#include "ece/app/solve.hpp"
+#include "ece/io/problem_io.hpp"
+
+namespace ep = ece::planning;
+namespace ea = ece::app;
+using Gripper = ece::robot::PlanarGripper;
+
+namespace {
+
+const std::string kFile = std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json";
+
+/// The bundled problem with planner/<field> set to `value`.
+ece::scene::Problem withField(const std::string& field, const nlohmann::json& value) {
+  std::ifstream in(kFile);
+  std::stringstream text;
+  text << in.rdbuf();
+  auto doc = nlohmann::json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+  doc["planner"][field] = value;
+  return ece::io::parseProblemText(doc.dump(), kFile);
+}
+
+Gripper gripper(const ece::scene::Problem& p) {
+  return Gripper(p.robot.base_offset);
+}
+
+/// What a contingent planner built from the problem sees (it reads every solver setting).
+template <class F>
+auto seen(const ece::scene::Problem& p, F&& read) {
+  const auto robot = gripper(p);
+  auto planner = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 1);
+  return read(planner);
+}
+
+struct Row {
+  const char* field;
+  nlohmann::json value;
+  std::function<double(const ece::scene::Problem&)> observe;
+};
+
+double setting(const ece::scene::Problem& p, double ep::PlannerSettings::*m) {
+  return seen(p, [&](auto& pl) { return pl.settings().*m; });
+}
+
+ea::SolveResult solveCerrt(const ece::scene::Problem& p) {
+  ea::SolveOptions o;
+  o.planner = "cerrt";
+  return ea::solveProblem(p, o);
+}
+
+}  // namespace
+
+TEST_CASE("every planner field of a problem file reaches the solver") {
+  const std::vector<Row> rows{
+      {"particles", 7,
+       [](const auto& p) { return seen(p, [](auto& pl) { return pl.settings().particles; }); }},
+      {"step", 0.02, [](const auto& p) { return setting(p, &ep::PlannerSettings::step); }},
+      {"gamma", 0.7, [](const auto& p) { return setting(p, &ep::PlannerSettings::gamma_nn); }},
+      {"gamma", 0.7, [](const auto& p) { return setting(p, &ep::PlannerSettings::gamma_action); }},
+      {"beta_init", 0.4, [](const auto& p) { return setting(p, &ep::PlannerSettings::beta_init); }},
+      {"alpha", 0.3, [](const auto& p) { return setting(p, &ep::PlannerSettings::alpha); }},
+      {"goal_bias", 0.5, [](const auto& p) { return setting(p, &ep::PlannerSettings::goal_bias); }},
+      {"epsilon", 0.2, [](const auto& p) { return setting(p, &ep::PlannerSettings::epsilon); }},
+      {"guarded_max_length", 1.5,
+       [](const auto& p) { return setting(p, &ep::PlannerSettings::guarded_max_length); }},
+      {"branching_limit", 2,
+       [](const auto& p) {
+         return seen(p, [](auto& pl) { return pl.partition().settings.branching_limit; });
+       }},
+      {"min_branch_probability", 0.25,
+       [](const auto& p) {
+         return seen(p, [](auto& pl) { return pl.partition().settings.probability_floor; });
+       }},
+      // Read by the run, not the solver's settings: the task's seed and the termination.
+      {"seed", 42, [](const auto& p) { return static_cast<double>(solveCerrt(p).seed); }},
+      {"max_iterations", 7,
+       [](const auto& p) { return static_cast<double>(solveCerrt(p).iterations); }},
+      {"time_limit", 1e-9,
+       [](const auto& p) { return static_cast<double>(solveCerrt(p).iterations); }},
+  };
+  std::ifstream in(kFile);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto doc = nlohmann::json::parse(text.str(), nullptr, true, true);
+  for (const auto& row : rows) {
+    INFO("planner/" << row.field << " = " << row.value.dump());
+    REQUIRE_FALSE(doc["planner"].contains(row.field) && doc["planner"][row.field] == row.value);
+    auto base = ece::io::loadProblem(kFile);
+    auto changed = withField(row.field, row.value);
+    base.params.max_iterations = 50;  // the rows that solve stay short
+    if (std::string(row.field) != "max_iterations") changed.params.max_iterations = 50;
+    CHECK(row.observe(changed) != row.observe(base));
+    if (row.value.is_number() && std::string(row.field) != "time_limit")
+      CHECK(row.observe(changed) == Approx(row.value.get<double>()));
+  }
+}
+
+TEST_CASE("plannerConfiguration maps every parsed field") {
+  ece::scene::PlannerParams p;
+  p.branching_limit = 3;
+  p.min_branch_probability = 0.3;
+  p.gamma = 0.55;
+  const auto c = ea::plannerConfiguration(p);
+  CHECK(c.partition.branching_limit == 3);
+  CHECK(c.partition.probability_floor == Approx(0.3));
+  CHECK(c.planner.gamma_nn == Approx(0.55));
+  CHECK(c.planner.gamma_action == Approx(0.55));
+}
