@@ -55,6 +55,9 @@ class BeliefSpace {
   /// SIMULATE (Alg. 1 line 7): propagate every particle; stops early once `out` cannot be valid
   /// (Eq. 1), and for a conformant extension once two particles observe differently.
   bool simulate(const Belief& b, const Action& u, Belief& out, bool extension, bool conformant);
+  /// Every particle of b runs u to its own end, none stops early (verification draws; no
+  /// events are recorded and min_steps is the caller's).
+  void simulateAll(const Belief& b, const Action& u, Belief& out);
   /// GOAL_CONNECT's motion (Alg. 1 lines 11–16): a noisy connect from b's mean toward q_goal;
   /// true when every particle's tool ends within ε_goal of the goal's (u, out: the attempt).
   bool goalConnect(const Belief& b, Action& u, Belief& out);

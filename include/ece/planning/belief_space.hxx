@@ -97,6 +97,12 @@ bool BeliefSpace<T>::simulate(const Belief& b, const Action& u, Belief& out, boo
 }
 
 template <class T>
+void BeliefSpace<T>::simulateAll(const Belief& b, const Action& u, Belief& out) {
+  policy::simulateBelief(
+      ctx_, b, u, rng_, [](int, const auto&) { return true; }, out, nullptr);
+}
+
+template <class T>
 bool BeliefSpace<T>::goalConnect(const Belief& b, Action& u, Belief& out) {
   u = Action{};
   u.type = policy::ActionType::Connect;

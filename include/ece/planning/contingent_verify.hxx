@@ -103,9 +103,7 @@ void ContingentSolver<T, E, P>::verify(int fresh, int m) {
     if (n.kind != PolicyNodeKind::Connected || in_ps.empty()) continue;
     Belief in, out;
     in.particles = std::move(in_ps);
-    policy::simulateBelief(
-        space_.context(), in, n.action, space_.rng(), [](int, const auto&) { return true; }, out,
-        nullptr);
+    space_.simulateAll(in, n.action, out);
     std::vector<int> count(n.outcomes.size(), 0);
     for (auto& p : out.particles) {
       if (!p.valid) continue;

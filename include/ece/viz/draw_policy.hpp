@@ -54,16 +54,12 @@ struct PolicyDrawingStyle {
   double column_gap = 40.0, row_gap = 120.0;      ///< px
 };
 
-/// The plan's "policy" graph as an SVG document (throws std::invalid_argument without one).
-inline std::string drawPolicy(const nlohmann::ordered_json& plan,
-                              const PolicyDrawingStyle& st = {}) {
-  using Json = nlohmann::ordered_json;
-  if (!plan.is_object() || !plan.contains("policy") || !plan["policy"].contains("nodes"))
-    throw std::invalid_argument("plan/policy: missing (not a contingent plan)");
-  const Json& nodes = plan["policy"]["nodes"];
+namespace detail {
+
+/// Longest-path layers from the root over reachable nodes (the graph is acyclic); the goal
+/// (node 0) last; −1 for unreachable nodes.
+inline std::vector<int> policyLayers(const nlohmann::ordered_json& nodes, int root) {
   const int n = static_cast<int>(nodes.size());
-  const int root = plan["policy"].value("root", -1);
-  // Longest-path layers from the root over reachable nodes (the graph is acyclic); goal last.
   std::vector<int> depth(static_cast<std::size_t>(n), -1);
   if (root >= 0 && root < n) depth[static_cast<std::size_t>(root)] = 0;
   for (int pass = 0; pass < n; ++pass) {
@@ -83,8 +79,15 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
     }
     if (!changed) break;
   }
-  const int last = *std::max_element(depth.begin(), depth.end());
+  const int last = n > 0 ? *std::max_element(depth.begin(), depth.end()) : -1;
   if (n > 0) depth[0] = last + 1;
+  return depth;
+}
+
+/// Node centres: one row per layer, each row centred in the width W (returned).
+inline double layoutPolicy(const std::vector<int>& depth, const PolicyDrawingStyle& st,
+                           std::vector<double>& cx, std::vector<double>& cy, double& H) {
+  const int n = static_cast<int>(depth.size());
   std::map<int, std::vector<int>> rows;
   for (int u = 0; u < n; ++u)
     if (depth[static_cast<std::size_t>(u)] >= 0)
@@ -92,8 +95,9 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
   std::size_t widest = 1;
   for (const auto& [d, r] : rows) widest = std::max(widest, r.size());
   const double W = 40.0 + static_cast<double>(widest) * (st.node_width + st.column_gap);
-  const double H = 90.0 + static_cast<double>(rows.size()) * (st.node_height + st.row_gap);
-  std::vector<double> cx(static_cast<std::size_t>(n)), cy(static_cast<std::size_t>(n));
+  H = 90.0 + static_cast<double>(rows.size()) * (st.node_height + st.row_gap);
+  cx.assign(static_cast<std::size_t>(n), 0.0);
+  cy.assign(static_cast<std::size_t>(n), 0.0);
   int row_index = 0;
   for (const auto& [d, r] : rows) {
     const double span = static_cast<double>(r.size()) * (st.node_width + st.column_gap);
@@ -104,6 +108,45 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
     }
     ++row_index;
   }
+  return W;
+}
+
+/// One node: a box coloured by kind, its name and P, the observation it is entered by and its
+/// action.
+inline void drawPolicyNode(std::ostringstream& s, const nlohmann::ordered_json& nu, int u, int root,
+                           double cx, double cy, const PolicyDrawingStyle& st) {
+  const std::string kind = nu.value("kind", std::string());
+  const std::string fill = kind == "goal" ? "#d8f0d0" : kind == "open" ? "#fbe3d6" : "#e8eef8";
+  const std::string dash = kind == "open" ? " stroke-dasharray=\"5,3\"" : "";
+  const double x = cx - st.node_width / 2, y = cy - st.node_height / 2;
+  s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << st.node_width << "\" height=\""
+    << st.node_height << "\" rx=\"8\" fill=\"" << fill << "\" stroke=\"#333\"" << dash << "/>\n";
+  std::string title = (u == root ? "b0" : u == 0 ? "b_g" : "b" + std::to_string(u));
+  title += "  " + kind + "  P=" + fmt("%.2f", nu.value("probability", 0.0));
+  s << "<text x=\"" << x + 8 << "\" y=\"" << y + 16 << "\" font-weight=\"bold\">"
+    << xmlEscape(title) << "</text>\n";
+  s << "<text x=\"" << x + 8 << "\" y=\"" << y + 32 << "\">"
+    << xmlEscape("in: " + nu.value("label", std::string())) << "</text>\n";
+  if (nu.contains("action"))
+    s << "<text x=\"" << x + 8 << "\" y=\"" << y + 48 << "\" fill=\"#7a3a00\">"
+      << xmlEscape("do: " + nu["action"].value("action", std::string())) << "</text>\n";
+}
+
+}  // namespace detail
+
+/// The plan's "policy" graph as an SVG document (throws std::invalid_argument without one).
+inline std::string drawPolicy(const nlohmann::ordered_json& plan,
+                              const PolicyDrawingStyle& st = {}) {
+  using Json = nlohmann::ordered_json;
+  if (!plan.is_object() || !plan.contains("policy") || !plan["policy"].contains("nodes"))
+    throw std::invalid_argument("plan/policy: missing (not a contingent plan)");
+  const Json& nodes = plan["policy"]["nodes"];
+  const int n = static_cast<int>(nodes.size());
+  const int root = plan["policy"].value("root", -1);
+  const std::vector<int> depth = detail::policyLayers(nodes, root);
+  std::vector<double> cx, cy;
+  double H = 0.0;
+  const double W = detail::layoutPolicy(depth, st, cx, cy, H);
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
     << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
@@ -114,7 +157,7 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
     << detail::xmlEscape(plan.value("planner", std::string("policy")))
     << " policy: P(&#960;) = " << detail::fmt("%.3f", plan.value("p_pi", 0.0)) << ", "
     << detail::xmlEscape(plan.value("status", std::string())) << "</text>\n";
-  const double hh = st.node_height / 2, hw = st.node_width / 2;
+  const double hh = st.node_height / 2;
   // Edges first, under the boxes.
   for (int u = 0; u < n; ++u) {
     const Json& nu = nodes[static_cast<std::size_t>(u)];
@@ -132,25 +175,10 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
         << detail::fmt("%.2f", o.value("probability", 0.0)) << ")</text>\n";
     }
   }
-  for (int u = 0; u < n; ++u) {
-    if (depth[static_cast<std::size_t>(u)] < 0) continue;
-    const Json& nu = nodes[static_cast<std::size_t>(u)];
-    const std::string kind = nu.value("kind", std::string());
-    const std::string fill = kind == "goal" ? "#d8f0d0" : kind == "open" ? "#fbe3d6" : "#e8eef8";
-    const std::string dash = kind == "open" ? " stroke-dasharray=\"5,3\"" : "";
-    const double x = cx[static_cast<std::size_t>(u)] - hw, y = cy[static_cast<std::size_t>(u)] - hh;
-    s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << st.node_width << "\" height=\""
-      << st.node_height << "\" rx=\"8\" fill=\"" << fill << "\" stroke=\"#333\"" << dash << "/>\n";
-    std::string title = (u == root ? "b0" : u == 0 ? "b_g" : "b" + std::to_string(u));
-    title += "  " + kind + "  P=" + detail::fmt("%.2f", nu.value("probability", 0.0));
-    s << "<text x=\"" << x + 8 << "\" y=\"" << y + 16 << "\" font-weight=\"bold\">"
-      << detail::xmlEscape(title) << "</text>\n";
-    s << "<text x=\"" << x + 8 << "\" y=\"" << y + 32 << "\">"
-      << detail::xmlEscape("in: " + nu.value("label", std::string())) << "</text>\n";
-    if (nu.contains("action"))
-      s << "<text x=\"" << x + 8 << "\" y=\"" << y + 48 << "\" fill=\"#7a3a00\">"
-        << detail::xmlEscape("do: " + nu["action"].value("action", std::string())) << "</text>\n";
-  }
+  for (int u = 0; u < n; ++u)
+    if (depth[static_cast<std::size_t>(u)] >= 0)
+      detail::drawPolicyNode(s, nodes[static_cast<std::size_t>(u)], u, root,
+                             cx[static_cast<std::size_t>(u)], cy[static_cast<std::size_t>(u)], st);
   s << "</svg>\n";
   return s.str();
 }
