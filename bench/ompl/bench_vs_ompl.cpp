@@ -44,6 +44,7 @@
 #include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
+#include "ece/planning/settings.hpp"
 #include "ece/sensing/contact_detector.hpp"
 
 namespace ob = ompl::base;

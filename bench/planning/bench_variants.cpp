@@ -90,7 +90,8 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
   Row row;
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
-      auto planner = ea::makePlanner<V>(robot, p, static_cast<std::uint64_t>(s));
+      const auto planner_owner = ea::makePlanner<V>(robot, p, static_cast<std::uint64_t>(s));
+      auto& planner = *planner_owner;
       applyContingentOverrides(planner);
       ep::PlannerTerminationCondition ptc(time_s);
       const auto status = planner.solve(ptc);
@@ -98,7 +99,7 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
       ++row.runs;
       row.exact += status == ep::PlannerStatus::EXACT_SOLUTION;
       row.p_sum += pp;
-      if constexpr (decltype(planner)::kContingent)
+      if constexpr (std::remove_reference_t<decltype(planner)>::kContingent)
         row.coverage_sum += planner.policy().coverage();
       else
         row.coverage_sum += pp;
@@ -110,7 +111,7 @@ Row runVariant(const ece::scene::Problem& p, int seeds, double time_s, int trial
       eo.trials = trials;
       eo.seed = 1000 + static_cast<std::uint64_t>(s);
       ea::ExecutionReport rep;
-      if constexpr (decltype(planner)::kContingent)
+      if constexpr (std::remove_reference_t<decltype(planner)>::kContingent)
         rep = ea::executeContingent(planner, eo);
       else
         rep = ea::executePlan(p, ea::planJson(planner), eo);
@@ -225,7 +226,9 @@ int diagMain(int argc, char** argv) {
   p.sigma_motion.setConstant(sigma);
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
     for (int s = 1; s <= seeds; ++s) {
-      auto pl = ea::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
+      const auto pl_owner =
+          ea::makePlanner<ep::ConCerrtVariant>(robot, p, static_cast<std::uint64_t>(s));
+      auto& pl = *pl_owner;
       applyContingentOverrides(pl);
       pl.contingentSettings().verification_particles = m;
       pl.solve(ep::PlannerTerminationCondition(1e9, iters));

@@ -37,7 +37,8 @@ Gripper gripper(const ece::scene::Problem& p) {
 template <class F>
 auto seen(const ece::scene::Problem& p, F&& read) {
   const auto robot = gripper(p);
-  auto planner = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 1);
+  const auto planner_owner = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 1);
+  auto& planner = *planner_owner;
   return read(planner);
 }
 
@@ -93,7 +94,9 @@ TEST_CASE("every planner field of a problem file reaches the solver") {
   const auto doc = nlohmann::json::parse(text.str(), nullptr, true, true);
   for (const auto& row : rows) {
     INFO("planner/" << row.field << " = " << row.value.dump());
-    REQUIRE_FALSE(doc["planner"].contains(row.field) && doc["planner"][row.field] == row.value);
+    const bool already =
+        doc["planner"].contains(row.field) && doc["planner"][row.field] == row.value;
+    REQUIRE_FALSE(already);  // the row must change the file
     auto base = ece::io::loadProblem(kFile);
     auto changed = withField(row.field, row.value);
     base.params.max_iterations = 50;  // the rows that solve stay short

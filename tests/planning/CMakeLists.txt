@@ -1,4 +1,4 @@
-ece_add_test(planning_components test_components.cpp)
+ece_add_test(planning_components test_components.cpp test_concepts.cpp)
 ece_add_test(planning_cerrt test_cerrt.cpp)
 ece_add_test(planning_guided test_guided.cpp)
 ece_add_test(planning_variants test_variants.cpp)

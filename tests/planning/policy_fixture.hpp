@@ -17,7 +17,8 @@ namespace ece::test {
 template <class V, class F>
 void withPlanner(const scene::Problem& p, std::uint64_t seed, std::int64_t iterations, F&& f) {
   io::visitRobot(p.robot, [&](const auto& robot) {
-    auto pl = app::makePlanner<V>(robot, p, seed);
+    const auto pl_owner = app::makePlanner<V>(robot, p, seed);
+    auto& pl = *pl_owner;
     pl.solve(planning::PlannerTerminationCondition(1e9, iterations));
     f(pl, p);
   });

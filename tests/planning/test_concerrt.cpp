@@ -133,7 +133,8 @@ TEST_CASE("ConCERRT honours its time limit with the final verification included"
   auto p = gripper();
   p.sigma_motion.setConstant(0.4);  // unsolved in 3 s: the limit, not coverage 1, ends the search
   ece::io::visitRobot(p.robot, [&](const auto& robot) {
-    auto pl = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 2);
+    const auto pl_owner = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 2);
+    auto& pl = *pl_owner;
     pl.contingentSettings().verification_particles = 200;
     pl.contingentSettings().final_verification_particles = 40000;
     ep::PlannerTerminationCondition ptc(3.0);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "ece/app/execute_problem.hpp"
+#include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 
 namespace {

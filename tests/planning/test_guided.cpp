@@ -236,8 +236,8 @@ TEST_CASE("guided NN: vertices with more than 50 failures leave the candidates u
     v.failures = f;
     tree.add(std::move(v));
   }
-  STATIC_REQUIRE(ece::planning::CetExpand<T>::kMaxFailures == 50);
-  STATIC_REQUIRE(ece::planning::CeetExpand<T>::kMaxFailures == 50);
+  STATIC_REQUIRE(ece::planning::CetExpand<T>::kDefaultMaxFailures == 50);
+  STATIC_REQUIRE(ece::planning::CeetExpand<T>::kDefaultMaxFailures == 50);
   std::vector<std::uint32_t> ids{0, 1, 2, 3};
   ece::planning::RandomExpand<T>::excludeFailed(tree, 50, ids);
   CHECK(ids == std::vector<std::uint32_t>{0, 2});

@@ -97,7 +97,8 @@ TEST_CASE("every variant tag of the list builds from a problem and reports P(pi)
   int seen = 0;
   ece::io::visitRobot(g.robot, [&](const auto& robot) {
     ep::forEachVariant(ep::VariantList<ep::CerrtVariant, ep::ConCerrtVariant>{}, [&]<class V>() {
-      auto pl = ea::makePlanner<V>(robot, g, 1);
+      const auto pl_owner = ea::makePlanner<V>(robot, g, 1);
+      auto& pl = *pl_owner;
       pl.solve(ep::PlannerTerminationCondition(60.0, 20));
       CHECK(pl.iterations() == 20);
       ++seen;

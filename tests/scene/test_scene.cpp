@@ -5,6 +5,7 @@
 
 #include "ece/io/scene_io.hpp"
 #include "ece/scene/scene.hpp"
+#include "ece/scene/surfaces.hpp"
 
 using namespace ece;
 using geometry::Pose;
@@ -132,7 +133,7 @@ TEST_CASE("surfaceOf maps a contact on each box face to that face", "[scene][sur
     std::vector<scene::Obstacle> obs = {
         {"box", geometry::Box{Vec3(0.4, 0.3, 0.2)}, randomPose(rng, 1.0, trial > 0)}};
     std::vector<scene::Surface> faces;
-    for (int f = 0; f < 6; ++f) faces.push_back(io::boxFace(obs, 0, f));
+    for (int f = 0; f < 6; ++f) faces.push_back(scene::boxFace(obs, 0, f));
     const scene::Scene sc("one box", obs, faces);
     std::uniform_real_distribution<double> t(-0.8, 0.8);
     for (int f = 0; f < 6; ++f) {
@@ -146,7 +147,7 @@ TEST_CASE("surfaceOf maps a contact on each box face to that face", "[scene][sur
       REQUIRE(geometry::collide(geometry::Sphere{0.05}, X, obs[0].shape, obs[0].pose, {true, 0.0},
                                 res));
       REQUIRE(sc.surfaceOf(0, res.contact) == f);
-      REQUIRE(sc.surfaces()[f].name == std::string("box/") + io::kFaceNames[f]);
+      REQUIRE(sc.surfaces()[f].name == std::string("box/") + scene::kFaceNames[f]);
     }
     // A contact whose normal matches no face.
     geometry::Contact c;
@@ -160,7 +161,7 @@ TEST_CASE("surfaceOf maps a contact on each box face to that face", "[scene][sur
 TEST_CASE("box faces are outward, centred and counter-clockwise", "[scene][surfaces]") {
   std::vector<scene::Obstacle> obs = {{"b", geometry::Box{Vec3(1, 2, 3)}, Pose::Identity()}};
   for (int f = 0; f < 6; ++f) {
-    const scene::Surface s = io::boxFace(obs, 0, f);
+    const scene::Surface s = scene::boxFace(obs, 0, f);
     REQUIRE(s.polygon.size() == 4);
     const Vec3 n = (s.polygon[1] - s.polygon[0]).cross(s.polygon[2] - s.polygon[1]).normalized();
     REQUIRE(n.isApprox(s.normal));

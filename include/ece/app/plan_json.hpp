@@ -14,6 +14,7 @@
 
 #include <string>
 
+#include "ece/planning/partition.hpp"
 #include "ece/planning/plan_io.hpp"
 #include "ece/planning/policy_graph.hpp"
 #include "ece/planning/status.hpp"

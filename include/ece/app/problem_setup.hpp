@@ -4,7 +4,7 @@
 //   auto problem = ece::io::loadProblem("data/problems/gripper_pomdp.json");
 //   ece::io::visitRobot(problem.robot, [&](const auto& robot) {
 //     auto planner = ece::app::makePlanner<ece::planning::ConCerrtVariant>(robot, problem, 3);
-//     planner.solve(ece::planning::PlannerTerminationCondition(30.0));
+//     planner->solve(ece::planning::PlannerTerminationCondition(30.0));
 //   });
 //
 // plannerConfiguration is the one table from the problem file's "planner" fields to the
@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -97,15 +98,17 @@ void configure(Pl& planner, const PlannerConfiguration& c) {
   }
 }
 
-/// Variant V over a loaded problem: its sensor, noise and every setting of its file.
+/// Variant V over a loaded problem: its sensor, noise and every setting of its file. A planner
+/// owns its search and is not movable, so it comes on the heap.
 template <class V, class R>
-typename V::template Planner<ProblemTraits<R>> makePlanner(const R& robot, const scene::Problem& p,
-                                                           std::uint64_t seed) {
+std::unique_ptr<typename V::template Planner<ProblemTraits<R>>> makePlanner(const R& robot,
+                                                                            const scene::Problem& p,
+                                                                            std::uint64_t seed) {
   const PlannerConfiguration c = plannerConfiguration(p.params);
-  typename V::template Planner<ProblemTraits<R>> planner(robot, p.scene, makeSensor(p.sensor),
-                                                         makeNoise<R::kDof>(p),
-                                                         planningProblem<R>(p, seed), c.planner);
-  configure(planner, c);
+  auto planner = std::make_unique<typename V::template Planner<ProblemTraits<R>>>(
+      robot, p.scene, makeSensor(p.sensor), makeNoise<R::kDof>(p), planningProblem<R>(p, seed),
+      c.planner);
+  configure(*planner, c);
   return planner;
 }
 

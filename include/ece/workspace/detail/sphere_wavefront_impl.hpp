@@ -50,11 +50,12 @@ inline double sphereRadius(const scene::Scene& scene, const Vec3& p, const geome
   return r;
 }
 
-inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
-                                        const Vec3& goal_in, const WavefrontParams& params) {
-  using detail::requireWavefront;
+namespace detail {
+
+// Rejects parameters the search cannot honour, naming the field and its value.
+inline void validateWavefront(const Vec3& start, const Vec3& goal, const WavefrontParams& params) {
   if (!start.allFinite()) throw std::invalid_argument("computeWavefront: start is not finite");
-  if (!goal_in.allFinite()) throw std::invalid_argument("computeWavefront: goal is not finite");
+  if (!goal.allFinite()) throw std::invalid_argument("computeWavefront: goal is not finite");
   requireWavefront(std::isfinite(params.samples) && params.samples > 0, "samples", params.samples,
                    "must be finite and > 0");
   requireWavefront(std::isfinite(params.min_radius) && params.min_radius >= 0, "min_radius",
@@ -70,38 +71,91 @@ inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& s
                    "must be >= 1");
   requireWavefront(params.max_iterations >= 1, "max_iterations",
                    static_cast<double>(params.max_iterations), "must be >= 1");
+}
 
+// The region the spheres must stay in: the caller's box, else the scene's obstacle bounds.
+inline geometry::Aabb wavefrontBox(const scene::Scene& scene, const WavefrontParams& params) {
+  if (params.box) {
+    if (!boundedBox(*params.box))
+      throw std::invalid_argument("computeWavefront: box is empty or not finite");
+    return *params.box;
+  }
+  if (!boundedBox(scene.bounds()))
+    throw std::invalid_argument("computeWavefront: scene '" + scene.name() +
+                                "' has no bounded obstacles; set WavefrontParams::box");
+  return scene.bounds();
+}
+
+// Search order of a candidate sphere: which free space the wavefront (paper §6.2) explores first.
+inline double wavefrontPriority(WavefrontPriority kind, const Vec3& goal, const Vec3& c, double r,
+                                double source) {
+  switch (kind) {
+    case WavefrontPriority::GreedyDistance:
+      return (goal - c).norm() - r;
+    case WavefrontPriority::SourceDistance:
+      return (goal - c).norm() - r + source;
+    case WavefrontPriority::LargestSpace:
+      break;
+  }
+  return 1.0 / r;
+}
+
+// A uniformly distributed unit direction: on the circle when planar, on the sphere otherwise.
+// The draws are in a fixed order so that a seed gives the same wavefront.
+inline Vec3 sampleDirection(bool planar, std::mt19937_64& rng,
+                            std::normal_distribution<double>& gauss,
+                            std::uniform_real_distribution<double>& angle) {
+  if (planar) {
+    const double a = angle(rng);
+    return Vec3(std::cos(a), std::sin(a), 0.0);
+  }
+  Vec3 dir;
+  do {
+    dir = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  } while (dir.squaredNorm() < 1e-24);
+  return dir.normalized();
+}
+
+// S by parent links, start → goal, then each sphere's ECs (the surfaces within reach).
+inline void extractSequence(const scene::Scene& scene, const WavefrontParams& params, int last,
+                            WavefrontResult& res) {
+  std::vector<int> chain;
+  for (int i = last; i >= 0; i = res.tree[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  for (int i : chain) res.sequence.push_back({res.tree[i].center, res.tree[i].radius, i, {}});
+  const Vec3& goal = res.goal;
+  if (params.append_goal_sphere && (goal - res.sequence.back().center).norm() > 0)
+    res.sequence.push_back(
+        {goal,
+         std::max(0.0, sphereRadius(scene, goal, res.box, params.clearance_offset, params.planar)),
+         -1,
+         {}});
+  const double max_normal_z = params.planar ? 0.5 : 1.0;
+  // The offset shrank the sphere, not the distance to the walls the robot touches.
+  const double eps = params.epsilon_ec + std::max(0.0, params.clearance_offset);
+  for (TaskSphere& s : res.sequence)
+    s.surfaces = neighbouringSurfaces(scene, s.center, s.radius, eps, max_normal_z);
+}
+
+}  // namespace detail
+
+inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
+                                        const Vec3& goal_in, const WavefrontParams& params) {
+  detail::validateWavefront(start, goal_in, params);
   WavefrontResult res;
   res.planar = params.planar;
   res.start = start;
   res.goal = goal_in;
   if (params.planar) res.goal.z() = start.z();
   const Vec3& goal = res.goal;
-  if (params.box) {
-    if (!detail::boundedBox(*params.box))
-      throw std::invalid_argument("computeWavefront: box is empty or not finite");
-    res.box = *params.box;
-  } else {
-    if (!detail::boundedBox(scene.bounds()))
-      throw std::invalid_argument("computeWavefront: scene '" + scene.name() +
-                                  "' has no bounded obstacles; set WavefrontParams::box");
-    res.box = scene.bounds();
-  }
+  res.box = detail::wavefrontBox(scene, params);
   const geometry::Aabb& box = res.box;
   const int dims = params.planar ? 2 : 3;
   auto radiusAt = [&](const Vec3& p) {
     return sphereRadius(scene, p, box, params.clearance_offset, params.planar);
   };
   auto priority = [&](const Vec3& c, double r, double source) {
-    switch (params.priority) {
-      case WavefrontPriority::GreedyDistance:
-        return (goal - c).norm() - r;
-      case WavefrontPriority::SourceDistance:
-        return (goal - c).norm() - r + source;
-      case WavefrontPriority::LargestSpace:
-        break;
-    }
-    return 1.0 / r;
+    return detail::wavefrontPriority(params.priority, goal, c, r, source);
   };
 
   const double diag = (box.max - box.min).head(dims).norm();
@@ -119,7 +173,6 @@ inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& s
   if (!(r0 > 0)) return res;  // the start point itself is not free: no path
   queue.push({priority(start, r0, 0.0), order++, start, r0, -1, 0.0});
 
-  int last = -1;
   while (true) {
     if (params.terminate && params.terminate()) {
       res.status = WavefrontStatus::Terminated;
@@ -146,21 +199,13 @@ inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& s
     res.tree.push_back({q.center, q.radius, q.parent, q.source_distance});
     index.insert(id, q.center, q.radius);
     if ((goal - q.center).norm() <= q.radius + params.goal_tolerance) {
-      last = id;
-      break;
+      detail::extractSequence(scene, params, id, res);
+      res.status = WavefrontStatus::Solved;
+      return res;
     }
     const int n = static_cast<int>(std::ceil(params.samples * q.radius));
     for (int k = 0; k < n; ++k) {
-      Vec3 dir;
-      if (params.planar) {
-        const double a = angle(rng);
-        dir = Vec3(std::cos(a), std::sin(a), 0.0);
-      } else {
-        do {
-          dir = Vec3(gauss(rng), gauss(rng), gauss(rng));
-        } while (dir.squaredNorm() < 1e-24);
-        dir.normalize();
-      }
+      const Vec3 dir = detail::sampleDirection(params.planar, rng, gauss, angle);
       ++res.children;
       const Vec3 c = q.center + q.radius * dir;
       if ((c - start).norm() > params.range) continue;
@@ -171,21 +216,6 @@ inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& s
       queue.push({priority(c, r, source), order++, c, r, id, source});
     }
   }
-
-  // S by parent links, start → goal, then each sphere's ECs.
-  std::vector<int> chain;
-  for (int i = last; i >= 0; i = res.tree[i].parent) chain.push_back(i);
-  std::reverse(chain.begin(), chain.end());
-  for (int i : chain) res.sequence.push_back({res.tree[i].center, res.tree[i].radius, i, {}});
-  if (params.append_goal_sphere && (goal - res.sequence.back().center).norm() > 0)
-    res.sequence.push_back({goal, std::max(0.0, radiusAt(goal)), -1, {}});
-  const double max_normal_z = params.planar ? 0.5 : 1.0;
-  // The offset shrank the sphere, not the distance to the walls the robot touches.
-  const double eps = params.epsilon_ec + std::max(0.0, params.clearance_offset);
-  for (TaskSphere& s : res.sequence)
-    s.surfaces = neighbouringSurfaces(scene, s.center, s.radius, eps, max_normal_z);
-  res.status = WavefrontStatus::Solved;
-  return res;
 }
 
 }  // namespace ece::workspace
