@@ -20,9 +20,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 
 # ---------------------------------------------------------------------------
-# The header-only library (ece::ece). Every public header is in the FILE_SET, and
-# VERIFY_INTERFACE_HEADER_SETS compiles each one on its own (target
-# all_verify_interface_header_sets), so a header that forgets an include fails.
+# The header-only library (ece::ece). Every public header is in the FILE_SET (installed), and
+# ece_header_check (cmake/EceHeaderCheck.cmake) compiles each one on its own.
 add_library(ece INTERFACE)
 add_library(ece::ece ALIAS ece)
 target_compile_features(ece INTERFACE cxx_std_20)
@@ -31,7 +30,6 @@ target_link_libraries(ece INTERFACE Eigen3::Eigen nanoflann::nanoflann nlohmann_
 file(GLOB_RECURSE ECE_PUBLIC_HEADERS CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/include/ece/*.hpp" "${CMAKE_CURRENT_SOURCE_DIR}/include/ece/*.hxx")
 target_sources(ece INTERFACE FILE_SET HEADERS BASE_DIRS include FILES ${ECE_PUBLIC_HEADERS})
-set_target_properties(ece PROPERTIES VERIFY_INTERFACE_HEADER_SETS ON)
 
 # Warnings and sanitizers for everything we compile here (not for consumers).
 add_library(ece_warnings INTERFACE)
@@ -59,8 +57,10 @@ include(cmake/EcePeers.cmake)
 
 set(ECE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# The compiled application layer (ece::app): src/.
+# The compiled layers (ece::core, ece::app): src/.
 add_subdirectory(src)
+include(cmake/EceHeaderCheck.cmake)
+ece_add_header_check("${ECE_PUBLIC_HEADERS}")
 
 if(ECE_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -74,8 +74,8 @@ if(ECE_BUILD_BENCH)
 endif()
 
 # ---------------------------------------------------------------------------
-# Install and export: find_package(ece) -> ece::ece (header-only) and ece::app (compiled)
-install(TARGETS ece ece_app EXPORT eceTargets
+# Install and export: find_package(ece) -> ece::ece (header-only), ece::core and ece::app (compiled)
+install(TARGETS ece ece_core ece_app EXPORT eceTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT eceTargets NAMESPACE ece:: DESTINATION ${CMAKE_INSTALL_DATADIR}/ece/cmake)

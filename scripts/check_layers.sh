@@ -4,6 +4,7 @@
 # The order (docs/architecture.md): core → geometry → robot → scene → belief → sensing → policy
 # → workspace → planning → sequencing → app → viz → cli; io reads files into scene types and
 # sits beside the chain above scene; stats and granular sit beside it, drawn by viz.
+# src/core/<folder>.cpp compiles <folder>'s non-template bodies and counts as that folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,6 +31,7 @@ checked=0
 while IFS= read -r file; do
   case $file in
     include/ece/*) layer=${file#include/ece/} ;;
+    src/core/*) layer=${file#src/core/}; layer=${layer%.cpp} ;;  # compiles that folder's bodies
     src/*) layer=${file#src/} ;;
   esac
   layer=${layer%%/*}

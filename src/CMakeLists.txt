@@ -3,6 +3,14 @@
 # explicitly instantiated here, one generated source per robot × variant so that they build in
 # parallel; app/instances.hpp declares them `extern template` for every other translation unit.
 
+# ece::core — the non-template code of geometry, scene, io and workspace, compiled once. Linking
+# it sets ECE_COMPILED_LIBRARY, so the headers only declare those functions (core/config.hpp).
+add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp)
+add_library(ece::core ALIAS ece_core)
+target_link_libraries(ece_core PUBLIC ece PRIVATE $<BUILD_INTERFACE:ece_warnings>)
+target_compile_definitions(ece_core PUBLIC ECE_COMPILED_LIBRARY)
+set_target_properties(ece_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
 # <name>=<robot type>
 set(ECE_APP_ROBOTS
     "gripper=::ece::robot::PlanarGripper"
@@ -42,5 +50,5 @@ endforeach()
 
 add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp ${_ece_app_generated})
 add_library(ece::app ALIAS ece_app)
-target_link_libraries(ece_app PUBLIC ece PRIVATE $<BUILD_INTERFACE:ece_warnings>)
+target_link_libraries(ece_app PUBLIC ece_core PRIVATE $<BUILD_INTERFACE:ece_warnings>)
 set_target_properties(ece_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)

@@ -23,6 +23,7 @@
 //  * A half-space may only appear as shape B (the environment); pass it second.
 #pragma once
 
+#include "ece/core/config.hpp"
 #include "ece/geometry/shapes.hpp"
 
 namespace ece::geometry {
@@ -55,13 +56,15 @@ struct DistanceResult {
 };
 
 /// Boolean (and optionally contact) query between two placed shapes. Returns res.collision.
-inline bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-                    const CollisionRequest& req, CollisionResult& res);
+ECE_INLINE bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
+                        const CollisionRequest& req, CollisionResult& res);
 
 /// Signed distance between two placed shapes. Returns res.distance.
-inline double distance(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-                       const DistanceRequest& req, DistanceResult& res);
+ECE_INLINE double distance(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
+                           const DistanceRequest& req, DistanceResult& res);
 
 }  // namespace ece::geometry
 
+#ifndef ECE_COMPILED_LIBRARY
 #include "ece/geometry/detail/collision_dispatch.hpp"
+#endif

@@ -17,8 +17,10 @@
 // nanoflann 1.4.3's dynamic adaptor copies empty sub-indices whose root_bbox is never set (it is
 // written before any read). GCC reports that at nanoflann's own lines after inlining, so the
 // suppression must cover the include itself as well as this file's instantiating members.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
 
 namespace ece::planning {
@@ -79,4 +81,6 @@ class NearestNeighbors {
 
 }  // namespace ece::planning
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ece/core/config.hpp"
 #include "ece/geometry/collision.hpp"
 #include "ece/robot/robot.hpp"
 
@@ -96,6 +97,14 @@ bool collideBodies(const Scene& scene, std::span<const robot::Body> bodies,
 bool selfCollides(std::span<const robot::Body> bodies, std::span<const geometry::Pose> poses,
                   const robot::SelfCollisionPairs& pairs);
 
+namespace detail {
+/// Exact signed distance from a point to a placed shape (negative inside); surfaces use it too.
+ECE_INLINE double pointSignedDistance(const geometry::Shape& shape, const geometry::Pose& X,
+                                      const geometry::Vec3& p);
+}  // namespace detail
+
 }  // namespace ece::scene
 
+#ifndef ECE_COMPILED_LIBRARY
 #include "ece/scene/detail/scene_impl.hpp"
+#endif

@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ece/core/config.hpp"
 #include "ece/geometry/shapes.hpp"
 #include "ece/scene/scene.hpp"
 #include "ece/workspace/sphere_surfaces.hpp"
@@ -114,12 +115,12 @@ struct WavefrontResult {
 
 /// Algorithm 3 line 2: sphere wavefront from start to goal, the sequence S and its ECs.
 /// Throws std::invalid_argument on non-finite points or bad parameters (naming the field).
-inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
-                                        const Vec3& goal, const WavefrontParams& params);
+ECE_INLINE WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
+                                            const Vec3& goal, const WavefrontParams& params);
 
 /// Radius of a sphere at p: clearance − offset, clipped to the box (x, y only when planar).
-inline double sphereRadius(const scene::Scene& scene, const Vec3& p, const geometry::Aabb& box,
-                           double clearance_offset, bool planar);
+ECE_INLINE double sphereRadius(const scene::Scene& scene, const Vec3& p, const geometry::Aabb& box,
+                               double clearance_offset, bool planar);
 
 /// Index of the latest sphere of S containing p, or -1.
 inline int sphereContaining(std::span<const TaskSphere> S, const Vec3& p) {
@@ -135,4 +136,6 @@ inline bool inSequence(std::span<const TaskSphere> S, const Vec3& p) {
 
 }  // namespace ece::workspace
 
+#ifndef ECE_COMPILED_LIBRARY
 #include "ece/workspace/detail/sphere_wavefront_impl.hpp"
+#endif

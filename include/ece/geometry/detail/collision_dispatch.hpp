@@ -87,8 +87,8 @@ inline bool contactPair(const A& a, const Pose& Xa, const B& b, const Pose& Xb, 
 
 namespace ece::geometry {
 
-inline bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-                    const CollisionRequest& req, CollisionResult& res) {
+ECE_INLINE bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
+                        const CollisionRequest& req, CollisionResult& res) {
   res.collision = std::visit(
       [&](const auto& sa, const auto& sb) -> bool {
         const double m = req.security_margin;
@@ -105,9 +105,9 @@ inline bool collide(const Shape& a, const Pose& Xa, const Shape& b, const Pose& 
   return res.collision;
 }
 
-inline double distance(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
-                       const DistanceRequest& /*req: closest points are always free here*/,
-                       DistanceResult& res) {
+ECE_INLINE double distance(const Shape& a, const Pose& Xa, const Shape& b, const Pose& Xb,
+                           const DistanceRequest& /*req: closest points are always free here*/,
+                           DistanceResult& res) {
   std::visit(
       [&](const auto& sa, const auto& sb) {
         detail::distancePair(sa, Xa, sb, Xb, res, kindName(a), kindName(b));

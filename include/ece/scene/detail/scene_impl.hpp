@@ -27,8 +27,8 @@ inline double boxDistance(const geometry::Aabb& b, const geometry::Vec3& p) {
 
 /// Exact signed distance from a point to a placed shape (negative inside). A dedicated
 /// point query keeps clearance() independent of the pairwise kernels.
-inline double pointSignedDistance(const geometry::Shape& shape, const geometry::Pose& X,
-                                  const geometry::Vec3& p) {
+ECE_INLINE double pointSignedDistance(const geometry::Shape& shape, const geometry::Pose& X,
+                                      const geometry::Vec3& p) {
   const geometry::Vec3 l = X.inverse() * p;
   return std::visit(
       [&](const auto& s) -> double {
@@ -52,8 +52,8 @@ inline double pointSignedDistance(const geometry::Shape& shape, const geometry::
 
 }  // namespace detail
 
-inline Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
-                    std::vector<Surface> surfaces)
+ECE_INLINE Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
+                        std::vector<Surface> surfaces)
     : name_(std::move(name)), obstacles_(std::move(obstacles)), surfaces_(std::move(surfaces)) {
   const int n = static_cast<int>(obstacles_.size());
   boxes_.reserve(n);
@@ -113,8 +113,8 @@ inline Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
   build(build, 0, static_cast<int>(order_.size()));
 }
 
-inline void Scene::candidates(const geometry::Aabb& box, double margin,
-                              std::vector<int>& out) const {
+ECE_INLINE void Scene::candidates(const geometry::Aabb& box, double margin,
+                                  std::vector<int>& out) const {
   out.clear();
   for (int i : unbounded_)
     if (boxes_[i].overlaps(box, margin)) out.push_back(i);
@@ -136,7 +136,7 @@ inline void Scene::candidates(const geometry::Aabb& box, double margin,
   std::sort(out.begin(), out.end());
 }
 
-inline double Scene::clearance(const geometry::Vec3& p) const {
+ECE_INLINE double Scene::clearance(const geometry::Vec3& p) const {
   double best = std::numeric_limits<double>::infinity();
   for (int i : unbounded_)
     best = std::min(best, detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p));
@@ -168,7 +168,7 @@ inline double Scene::clearance(const geometry::Vec3& p) const {
   return best;
 }
 
-inline int Scene::surfaceOf(int obstacle, const geometry::Contact& c) const {
+ECE_INLINE int Scene::surfaceOf(int obstacle, const geometry::Contact& c) const {
   if (obstacle < 0 || obstacle >= static_cast<int>(surfaces_of_.size())) return -1;
   // The contact point sits midway between the deepest points, so up to half the depth off
   // the plane; normals at edges blend two faces, hence the 45° cone.
@@ -190,9 +190,9 @@ inline int Scene::surfaceOf(int obstacle, const geometry::Contact& c) const {
   return best;
 }
 
-inline bool collideBodies(const Scene& scene, std::span<const robot::Body> bodies,
-                          std::span<const geometry::Pose> poses, const ContactQuery& query,
-                          std::vector<BodyContact>& out) {
+ECE_INLINE bool collideBodies(const Scene& scene, std::span<const robot::Body> bodies,
+                              std::span<const geometry::Pose> poses, const ContactQuery& query,
+                              std::vector<BodyContact>& out) {
   if (poses.size() != bodies.size())
     throw std::invalid_argument("collideBodies: " + std::to_string(poses.size()) + " poses for " +
                                 std::to_string(bodies.size()) + " bodies");
@@ -215,8 +215,9 @@ inline bool collideBodies(const Scene& scene, std::span<const robot::Body> bodie
   return found;
 }
 
-inline bool selfCollides(std::span<const robot::Body> bodies, std::span<const geometry::Pose> poses,
-                         const robot::SelfCollisionPairs& pairs) {
+ECE_INLINE bool selfCollides(std::span<const robot::Body> bodies,
+                             std::span<const geometry::Pose> poses,
+                             const robot::SelfCollisionPairs& pairs) {
   const int n = static_cast<int>(bodies.size());
   if (static_cast<int>(poses.size()) != n)
     throw std::invalid_argument("selfCollides: " + std::to_string(poses.size()) + " poses for " +

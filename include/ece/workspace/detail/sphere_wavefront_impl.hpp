@@ -42,8 +42,8 @@ struct QueuedSphere {
 
 }  // namespace detail
 
-inline double sphereRadius(const scene::Scene& scene, const Vec3& p, const geometry::Aabb& box,
-                           double clearance_offset, bool planar) {
+ECE_INLINE double sphereRadius(const scene::Scene& scene, const Vec3& p, const geometry::Aabb& box,
+                               double clearance_offset, bool planar) {
   double r = scene.clearance(p) - clearance_offset;
   for (int i = 0; i < (planar ? 2 : 3); ++i)
     r = std::min({r, p[i] - box.min[i], box.max[i] - p[i]});
@@ -139,8 +139,8 @@ inline void extractSequence(const scene::Scene& scene, const WavefrontParams& pa
 
 }  // namespace detail
 
-inline WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
-                                        const Vec3& goal_in, const WavefrontParams& params) {
+ECE_INLINE WavefrontResult computeWavefront(const scene::Scene& scene, const Vec3& start,
+                                            const Vec3& goal_in, const WavefrontParams& params) {
   detail::validateWavefront(start, goal_in, params);
   WavefrontResult res;
   res.planar = params.planar;

@@ -1,0 +1,2 @@
+// Scene construction, broad phase and scene queries, compiled once for ece::core.
+#include "ece/scene/detail/scene_impl.hpp"
