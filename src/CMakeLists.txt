@@ -1,7 +1,9 @@
 # ece::app — the application layer, compiled once: solving a problem file with a named planner,
 # executing plans and policies, plan/policy JSON. The planners of the bundled robots are
-# explicitly instantiated here, one generated source per robot × variant so that they build in
-# parallel; app/instances.hpp declares them `extern template` for every other translation unit.
+# explicitly instantiated here: the solvers one generated source per robot × variant so that
+# they build in parallel (app/solver_instances.hpp), their compositions (solveVariant, JSON,
+# execution) one per robot (app/instances.hpp); those headers declare them `extern template`
+# for every other translation unit.
 
 # ece::core — the non-template code of geometry, scene, io and workspace, compiled once. Linking
 # it sets ECE_COMPILED_LIBRARY, so the headers only declare those functions (core/config.hpp).
@@ -33,6 +35,9 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
   set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_belief_space.cpp")
   configure_file(app/belief_space.cpp.in "${_file}" @ONLY)
   list(APPEND _ece_app_generated "${_file}")
+  set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_planners.cpp")
+  configure_file(app/planners.cpp.in "${_file}" @ONLY)
+  list(APPEND _ece_app_generated "${_file}")
   foreach(_variant_entry IN LISTS ECE_APP_VARIANTS)
     string(REPLACE "=" ";" _v "${_variant_entry}")
     list(GET _v 0 _variant_name)
@@ -42,8 +47,8 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
     list(GET _fields 1 SOLVER)
     list(GET _fields 2 EXPAND)
     list(GET _fields 3 PARTITION)
-    set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_${_variant_name}.cpp")
-    configure_file(app/instance.cpp.in "${_file}" @ONLY)
+    set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_${_variant_name}_solver.cpp")
+    configure_file(app/solver.cpp.in "${_file}" @ONLY)
     list(APPEND _ece_app_generated "${_file}")
   endforeach()
 endforeach()

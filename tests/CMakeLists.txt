@@ -4,10 +4,13 @@ include(Catch)
 # One Catch2 main, compiled once and shared by every test executable.
 add_library(ece_catch_main STATIC catch_main.cpp)
 target_link_libraries(ece_catch_main PUBLIC Catch2::Catch2 ece_warnings)
+# Only the test runner's own code is here (option parsing, reporters): -O0 builds it in a third
+# of the time and no test runs slower.
+target_compile_options(ece_catch_main PRIVATE -O0)
 if(ECE_SANITIZE)
   # GCC 12 at -O1 with ASan reports -Wmaybe-uninitialized inside libstdc++'s std::function as
   # Catch2's main instantiates it (std_function.h), a false positive outside our code.
-  target_compile_options(ece_catch_main PRIVATE -Wno-maybe-uninitialized)
+  target_compile_options(ece_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 # ece_add_test(<name> <sources...> [LIBS <libs...>])

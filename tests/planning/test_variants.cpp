@@ -62,13 +62,6 @@ std::int64_t runFew(const R& robot, const ece::scene::Problem& p) {
   return planner.iterations();
 }
 
-template <template <class> class V, class R>
-void allSensors(const R& robot, const ece::scene::Problem& p) {
-  CHECK(runFew<V, es::TactileSensor>(robot, p) > 0);
-  CHECK(runFew<V, es::ForceSensor>(robot, p) > 0);
-  CHECK(runFew<V, es::AnySensor>(robot, p) > 0);
-}
-
 ece::belief::ContactPoint touch(int body, ece::geometry::Vec3 n) {
   ece::belief::ContactPoint c;
   c.body = body;
@@ -79,17 +72,29 @@ ece::belief::ContactPoint touch(int body, ece::geometry::Vec3 n) {
 
 }  // namespace
 
-TEST_CASE("Cerrt and ConCerrt instantiate and run over the gripper and the WAM, every sensor") {
+TEST_CASE("Cerrt and ConCerrt run over the gripper and the WAM with every sensor kind") {
+  // The sensor is chosen at run time here (AnySensor), so these are the compiled planners of
+  // ece::app; the case below composes a concrete sensor type at compile time.
+  for (const char* name : {"gripper_pomdp", "wam_wall"}) {
+    auto p = load(name);
+    for (const auto kind : {ece::scene::SensorKind::Tactile, ece::scene::SensorKind::Force,
+                            ece::scene::SensorKind::Oracle}) {
+      p.sensor = kind;
+      INFO(name << ", sensor " << static_cast<int>(kind));
+      ece::io::visitRobot(p.robot, [&](const auto& robot) {
+        CHECK(runFew<ep::Cerrt, es::AnySensor>(robot, p) > 0);
+        CHECK(runFew<ep::ConCerrt, es::AnySensor>(robot, p) > 0);
+      });
+    }
+  }
+}
+
+TEST_CASE("a planner composed with a concrete sensor type at compile time runs") {
+  // The header-only path: Traits name the sensor type itself (the consumer project in
+  // tests/cmake_export composes a conformant one; this is the contingent solver).
   const auto g = load("gripper_pomdp");
-  ece::io::visitRobot(g.robot, [&](const auto& robot) {
-    allSensors<ep::Cerrt>(robot, g);
-    allSensors<ep::ConCerrt>(robot, g);
-  });
-  const auto w = load("wam_wall");
-  ece::io::visitRobot(w.robot, [&](const auto& robot) {
-    allSensors<ep::Cerrt>(robot, w);
-    allSensors<ep::ConCerrt>(robot, w);
-  });
+  const PlanarGripper robot(g.robot.base_offset);
+  CHECK(runFew<ep::ConCerrt, es::ForceSensor>(robot, g) > 0);
 }
 
 TEST_CASE("every variant tag of the list builds from a problem and reports P(pi) in [0, 1]") {

@@ -1,29 +1,28 @@
-// ece/app/instances.hpp — the planners compiled once into ece::app: every bundled robot × variant.
+// ece/app/instances.hpp — what ece::app compiles once for every bundled robot × variant: the
+// composed planners' solveVariant, plan/tree JSON and policy executions, over the solvers of
+// app/solver_instances.hpp.
 //
 // Usage (any translation unit that links ece::app; app/problem_setup.hpp includes this):
 //   #include "ece/app/instances.hpp"
 //   ece::planning::Cerrt<ece::app::ProblemTraits<ece::robot::PlanarGripper>> planner(...);
 //   planner.solve(ptc);   // links to the compiled instance; this unit does not instantiate it
+//   auto plan = ece::app::planJson(planner);                   // compiled too
 //
-// The solvers' members are defined out of their classes (*.hxx), so these explicit
-// instantiation declarations keep every includer from instantiating them again; the
-// definitions are in src/app (one generated file per robot × variant, built in parallel).
-// A planner for another robot or sensor type is instantiated where it is used, header-only.
+// Explicit instantiation declarations: an includer instantiates none of these again. The
+// definitions are in src/app: the solvers one generated file per robot × solver, the rest one
+// generated file per robot (the compositions, which depend on planning/planner.hpp). A planner
+// for another robot or sensor type is instantiated where it is used, header-only.
 #pragma once
 
+#include "ece/app/execution.hpp"
+#include "ece/app/plan_json.hpp"
 #include "ece/app/solve.hpp"
+#include "ece/app/solver_instances.hpp"
 #include "ece/planning/guided.hpp"
 #include "ece/planning/planner.hpp"
 #include "ece/planning/variants.hpp"
-#include "ece/robot/planar_gripper.hpp"
-#include "ece/robot/wam.hpp"
-#include "ece/sensing/any_sensor.hpp"
 
 namespace ece::app {
-
-/// The traits of every problem-file planner: the sensor and noise are chosen at run time.
-template <class R>
-using ProblemTraits = planning::PlannerTraits<R, sensing::AnySensor, policy::AnyNoise<R::kDof>>;
 
 /// The variants solveProblem dispatches to (and "rrt": CERRT with the baseline settings).
 using BundledVariants =
@@ -38,29 +37,47 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
 }  // namespace ece::app
 
 // KW is `extern template` (declaration) or `template` (definition, in src/app).
-#define ECE_APP_SOLVER(KW, R, Solver, Expand, Partition)                                  \
-  KW class ::ece::planning::Solver<::ece::app::ProblemTraits<R>,                          \
-                                   ::ece::planning::Expand<::ece::app::ProblemTraits<R>>, \
-                                   ::ece::planning::Partition<::ece::app::ProblemTraits<R>>>
 #define ECE_APP_SOLVE_VARIANT(KW, R, V)                                 \
   KW ece::app::SolveResult ece::app::solveVariant<ece::planning::V, R>( \
       const R&, const ece::scene::Problem&, const ece::app::SolveOptions&)
-#define ECE_APP_ROBOT_INSTANCES(KW, R)                                           \
-  KW class ::ece::planning::BeliefSpace<::ece::app::ProblemTraits<R>>;           \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, RandomExpand, NoPartition);            \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, CetExpand, NoPartition);               \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, CeetExpand, NoPartition);              \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, ContactPartition);       \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, StrictContactPartition); \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, CetExpand, ContactPartition);          \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, CeetExpand, ContactPartition);         \
-  ECE_APP_SOLVE_VARIANT(KW, R, CerrtVariant);                                    \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtVariant);                                 \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtStrictVariant);                           \
-  ECE_APP_SOLVE_VARIANT(KW, R, CetVariant);                                      \
-  ECE_APP_SOLVE_VARIANT(KW, R, CeetVariant);                                     \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCetVariant);                                   \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCeetVariant)
+// The planner type of variant V on robot R, and what every caller does with one: its plan and
+// tree JSON (each variant) and its policy's executions (the contingent ones).
+#define ECE_APP_PLANNER(R, V) ::ece::planning::V::Planner<::ece::app::ProblemTraits<R>>
+#define ECE_APP_PLANNER_JSON(KW, R, V)                                                         \
+  KW ::ece::app::Json ece::app::planJson<ECE_APP_PLANNER(R, V)>(const ECE_APP_PLANNER(R, V)&); \
+  KW ::ece::app::Json ece::app::treeJson<ECE_APP_PLANNER(R, V)>(const ECE_APP_PLANNER(R, V)&)
+#define ECE_APP_EXECUTE_CONTINGENT(KW, R, V)                                         \
+  KW ::ece::app::ExecutionReport ece::app::executeContingent<ECE_APP_PLANNER(R, V)>( \
+      const ECE_APP_PLANNER(R, V)&, const ::ece::app::ExecuteOptions&)
+// The execution loop of a policy graph, shared by every contingent variant on robot R.
+#define ECE_APP_EXECUTE_POLICY(KW, R)                                                       \
+  KW ::ece::app::ExecutionReport                                                            \
+  ece::app::executePolicy<::ece::app::ProblemTraits<R>::Context, ::ece::sensing::AnySensor, \
+                          ::ece::planning::PolicyGraph<::ece::app::ProblemTraits<R>>>(      \
+      const ::ece::app::ProblemTraits<R>::Context&, const ::ece::sensing::AnySensor&,       \
+      const ::ece::planning::PolicyGraph<::ece::app::ProblemTraits<R>>&,                    \
+      const ::ece::planning::PlanningProblem<R::Configuration>&,                            \
+      const ::ece::app::ExecuteOptions&)
+#define ECE_APP_ROBOT_INSTANCES(KW, R)                      \
+  ECE_APP_EXECUTE_POLICY(KW, R);                            \
+  ECE_APP_SOLVE_VARIANT(KW, R, CerrtVariant);               \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtVariant);            \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtStrictVariant);      \
+  ECE_APP_SOLVE_VARIANT(KW, R, CetVariant);                 \
+  ECE_APP_SOLVE_VARIANT(KW, R, CeetVariant);                \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCetVariant);              \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCeetVariant);             \
+  ECE_APP_PLANNER_JSON(KW, R, CerrtVariant);                \
+  ECE_APP_PLANNER_JSON(KW, R, ConCerrtVariant);             \
+  ECE_APP_PLANNER_JSON(KW, R, ConCerrtStrictVariant);       \
+  ECE_APP_PLANNER_JSON(KW, R, CetVariant);                  \
+  ECE_APP_PLANNER_JSON(KW, R, CeetVariant);                 \
+  ECE_APP_PLANNER_JSON(KW, R, ConCetVariant);               \
+  ECE_APP_PLANNER_JSON(KW, R, ConCeetVariant);              \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtVariant);       \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtStrictVariant); \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCetVariant);         \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCeetVariant)
 
 // Declared here for every includer; src/app defines each after this declaration.
 ECE_APP_ROBOT_INSTANCES(extern template, ::ece::robot::PlanarGripper);
