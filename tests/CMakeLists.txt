@@ -13,14 +13,34 @@ if(ECE_SANITIZE)
   target_compile_options(ece_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
-# ece_add_test(<name> <sources...> [LIBS <libs...>])
-# Builds test_<name> and registers its Catch2 test cases with ctest.
+# The external headers every test unit parses (Catch2, Eigen, nlohmann-json, the standard
+# library), precompiled once and reused by every test executable: each unit otherwise spends
+# about 5 s on them before reaching its own code. Only external headers: the library's own are
+# checked for self-containment by ece_header_check, and a test still names what it uses. If a
+# target's flags differ from these, the compiler ignores the precompiled file and parses the
+# headers, so the fallback is only slower.
+add_library(ece_test_pch OBJECT pch.cpp)
+target_link_libraries(ece_test_pch PRIVATE ece::app ece_catch_main ece_warnings)
+target_compile_definitions(ece_test_pch PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
+target_precompile_headers(ece_test_pch PRIVATE
+  <algorithm> <cmath> <cstdint> <functional> <limits> <map> <memory> <numbers> <optional>
+  <random> <span> <sstream> <stdexcept> <string> <utility> <variant> <vector>
+  <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky> <nlohmann/json.hpp> <catch2/catch.hpp>)
+
+# ece_add_test(<name> <sources...> [LIBS <libs...>] [COST <n>])
+# Builds test_<name> and registers its Catch2 test cases with ctest. COST (default 0) makes
+# `ctest -j` start the long cases first on a machine with no timing history (a fresh clone), so
+# they do not end up as the tail of the run.
 function(ece_add_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "COST" "LIBS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(test_${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(test_${name} PRIVATE ece::app ece_catch_main ece_warnings ${T_LIBS})
   target_compile_definitions(test_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
-  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 900)
+  target_precompile_headers(test_${name} REUSE_FROM ece_test_pch)
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 900 COST ${T_COST})
 endfunction()
 
 # Each area owns its folder.

@@ -4,3 +4,7 @@ set_target_properties(ece_cli PROPERTIES OUTPUT_NAME ece RUNTIME_OUTPUT_DIRECTOR
 target_link_libraries(ece_cli PRIVATE ece::app ece_warnings CLI11::CLI11 Threads::Threads)
 target_compile_definitions(ece_cli PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
 install(TARGETS ece_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Every command parses CLI11 (header-only), nlohmann-json and Eigen before its own code:
+# precompiled once for the tool's units.
+target_precompile_headers(ece_cli PRIVATE <algorithm> <cmath> <cstdio> <functional> <string>
+                          <vector> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp> <CLI/CLI.hpp>)
