@@ -4,8 +4,8 @@ include(Catch)
 # One Catch2 main, compiled once and shared by every test executable.
 add_library(ece_catch_main STATIC catch_main.cpp)
 target_link_libraries(ece_catch_main PUBLIC Catch2::Catch2 ece_warnings)
-# Only the test runner's own code is here (option parsing, reporters): -O0 builds it in a third
-# of the time and no test runs slower.
+# Only the test runner's own code is here (option parsing, reporters): -O0 builds it in 9.5 s
+# instead of 23 s, and no test runs slower.
 target_compile_options(ece_catch_main PRIVATE -O0)
 if(ECE_SANITIZE)
   # GCC 12 at -O1 with ASan reports -Wmaybe-uninitialized inside libstdc++'s std::function as
@@ -14,8 +14,8 @@ if(ECE_SANITIZE)
 endif()
 
 # The external headers every test unit parses (Catch2, Eigen, nlohmann-json, the standard
-# library), precompiled once and reused by every test executable: each unit otherwise spends
-# about 5 s on them before reaching its own code. Only external headers: the library's own are
+# library), precompiled once and reused by every test executable: it saves about 1.2 s of the
+# 8-9 s a typical test unit takes (GCC 12, -O3). Only external headers: the library's own are
 # checked for self-containment by ece_header_check, and a test still names what it uses. If a
 # target's flags differ from these, the compiler ignores the precompiled file and parses the
 # headers, so the fallback is only slower.
