@@ -27,6 +27,15 @@ target_precompile_headers(ece_test_pch PRIVATE
   <random> <span> <sstream> <stdexcept> <string> <utility> <variant> <vector>
   <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky> <nlohmann/json.hpp> <catch2/catch.hpp>)
 
+# Per-case time limit. Under ASan + UBSan the contingent cases run 30-35x slower than in
+# Release (ConCERRT's 1000-execution honesty check: 18 s against 613 s, and over 900 s on a
+# slower afternoon of the same machine), so the sanitizer build allows an hour.
+if(ECE_SANITIZE)
+  set(ECE_TEST_TIMEOUT 3600)
+else()
+  set(ECE_TEST_TIMEOUT 900)
+endif()
+
 # ece_add_test(<name> <sources...> [LIBS <libs...>] [COST <n>])
 # Builds test_<name> and registers its Catch2 test cases with ctest. COST (default 0) makes
 # `ctest -j` start the long cases first on a machine with no timing history (a fresh clone), so
@@ -40,7 +49,7 @@ function(ece_add_test name)
   target_link_libraries(test_${name} PRIVATE ece::app ece_catch_main ece_warnings ${T_LIBS})
   target_compile_definitions(test_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
   target_precompile_headers(test_${name} REUSE_FROM ece_test_pch)
-  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 900 COST ${T_COST})
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${ECE_TEST_TIMEOUT} COST ${T_COST})
 endfunction()
 
 # Each area owns its folder.
