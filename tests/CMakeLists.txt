@@ -4,6 +4,9 @@ include(Catch)
 # One Catch2 main, compiled once and shared by every test executable.
 add_library(ece_catch_main STATIC catch_main.cpp)
 target_link_libraries(ece_catch_main PUBLIC Catch2::Catch2 ece_warnings)
+# The same language mode as the tests: Catch2 decides from __cplusplus whether it supports
+# std::string_view, and clang's default (C++14) would leave its StringMaker undefined.
+target_compile_features(ece_catch_main PUBLIC cxx_std_20)
 # Only the test runner's own code is here (option parsing, reporters): -O0 builds it in 9.5 s
 # instead of 23 s, and no test runs slower.
 target_compile_options(ece_catch_main PRIVATE -O0)
@@ -37,6 +40,8 @@ else()
 endif()
 
 # ece_add_test(<name> <sources...> [LIBS <libs...>] [COST <n>])
+# `-w NoTests` makes a case fail when its name matches no test: a ';' in a TEST_CASE name once
+# split the name into two ctest entries that each ran nothing and passed.
 # Builds test_<name> and registers its Catch2 test cases with ctest. COST (default 0) makes
 # `ctest -j` start the long cases first on a machine with no timing history (a fresh clone), so
 # they do not end up as the tail of the run.
@@ -49,7 +54,7 @@ function(ece_add_test name)
   target_link_libraries(test_${name} PRIVATE ece::app ece_catch_main ece_warnings ${T_LIBS})
   target_compile_definitions(test_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
   target_precompile_headers(test_${name} REUSE_FROM ece_test_pch)
-  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT ${ECE_TEST_TIMEOUT} COST ${T_COST})
+  catch_discover_tests(test_${name} TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT ${ECE_TEST_TIMEOUT} COST ${T_COST})
 endfunction()
 
 # Each area owns its folder.

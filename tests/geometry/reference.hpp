@@ -132,7 +132,9 @@ class DirectionSearch {
     }
     double best = -std::numeric_limits<double>::infinity();
     std::normal_distribution<double> gauss;
-    for (auto [v, n] : starts) {
+    for (const auto& start : starts) {
+      double v = start.first;  // plain locals: clang 14 cannot capture structured bindings
+      Vec3 n = start.second;
       auto tryMove = [&](const Vec3& m) {
         const double vm = gf(m);
         if (vm > v) {

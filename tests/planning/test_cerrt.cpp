@@ -22,7 +22,7 @@ ece::app::SolveOptions opts(std::uint64_t seed) {
 }
 }  // namespace
 
-TEST_CASE("CERRT solves gripper_pomdp within bounded iterations; all particles end in goal") {
+TEST_CASE("CERRT solves gripper_pomdp within bounded iterations - all particles end in goal") {
   auto p = load("gripper_pomdp");
   auto r = ece::app::solveProblem(p, opts(1));
   REQUIRE(r.status == ece::planning::PlannerStatus::EXACT_SOLUTION);

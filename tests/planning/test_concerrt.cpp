@@ -35,7 +35,7 @@ using ece::test::acyclicFrom;
 
 }  // namespace
 
-TEST_CASE("ConCERRT: a contingent policy where CERRT has none; graph and P(pi) are consistent") {
+TEST_CASE("ConCERRT: a contingent policy where CERRT has none - graph and P(pi) are consistent") {
   withPlanner<ep::ConCerrtVariant>(1, 20000, [](const auto& pl, const auto& problem) {
     const auto& g = pl.policy();
     const double p = pl.probability();

@@ -46,7 +46,7 @@ const Json& cerrtPlan() {
 }
 }  // namespace
 
-TEST_CASE("a CERRT plan succeeds under fresh noise; the baseline's clearly less often") {
+TEST_CASE("a CERRT plan succeeds under fresh noise - the baseline's clearly less often") {
   const auto& p = pomdp();
   const auto cerrt = ece::app::executePlan(p, cerrtPlan(), trials(1000, 7));
   const auto rrt = ece::app::executePlan(p, solve(p, "rrt", 1), trials(1000, 7));
@@ -62,7 +62,7 @@ TEST_CASE("a CERRT plan succeeds under fresh noise; the baseline's clearly less 
   CHECK(sum == rrt.trials);
 }
 
-TEST_CASE("same seed gives the same outcome; another seed other draws") {
+TEST_CASE("same seed gives the same outcome - another seed other draws") {
   const auto& p = pomdp();
   const auto a = ece::app::executePlan(p, cerrtPlan(), trials(200, 3));
   const auto b = ece::app::executePlan(p, cerrtPlan(), trials(200, 3));

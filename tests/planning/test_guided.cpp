@@ -66,7 +66,7 @@ void cetSamples(const ece::scene::Problem& pr, const R& robot, int n, int& in_s,
 }
 }  // namespace
 
-TEST_CASE("CET: gripper samples lie in S and cover it; WAM samples mostly in S") {
+TEST_CASE("CET: gripper samples lie in S and cover it - WAM samples mostly in S") {
   for (const char* name : {"gripper_maze", "gripper_large_maze", "wam_wall"}) {
     const auto pr = load(name);
     INFO(name);

@@ -61,7 +61,7 @@ TEST_CASE("guarded move onto the table collapses the spread along the normal") {
   CHECK(var(out, 0) == Approx(var(b, 0)));  // x untouched (σ_x = 0)
 }
 
-TEST_CASE("slide along the table keeps y collapsed; x spread grows by sigma^2 L") {
+TEST_CASE("slide along the table keeps y collapsed - x spread grows by sigma^2 L") {
   PlanarGripper g;
   auto scene = ece::test::tableScene();
   const double sx = 0.1, L = 1.0;
@@ -154,7 +154,7 @@ TEST_CASE("connect in free space grows the spread and stops at the target") {
   CHECK(var(out, 1) - var(b, 1) == Approx(s * s).epsilon(0.2));
 }
 
-TEST_CASE("connect into the table stops at the first contact; a palm contact is invalid") {
+TEST_CASE("connect into the table stops at the first contact - a palm contact is invalid") {
   PlanarGripper g;
   auto scene = ece::test::tableScene(/*wall_x=*/0.6);
   Ctx ctx(g, scene, {Vec(0.0, 0.0)}, {.step = 0.01});

@@ -52,9 +52,15 @@ struct Aabb {
   Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
 
+  // On raw doubles: the broad phase calls this for every candidate pair, and under the
+  // sanitizers at -O1 an Eigen array expression here (or Eigen's operator[], a call per
+  // coefficient) was 25-41 % of a planning test's time. !(a <= b) keeps a NaN bound disjoint.
   bool overlaps(const Aabb& o, double margin = 0.0) const {
-    return (min.array() - margin <= o.max.array()).all() &&
-           (o.min.array() - margin <= max.array()).all();
+    const double *lo = min.data(), *hi = max.data(), *olo = o.min.data(), *ohi = o.max.data();
+    for (int i = 0; i < 3; ++i) {
+      if (!(lo[i] - margin <= ohi[i]) || !(olo[i] - margin <= hi[i])) return false;
+    }
+    return true;
   }
   void extend(const Aabb& o) {
     min = min.cwiseMin(o.min);
