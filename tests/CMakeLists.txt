@@ -30,9 +30,9 @@ target_precompile_headers(ece_test_pch PRIVATE
   <random> <span> <sstream> <stdexcept> <string> <utility> <variant> <vector>
   <Eigen/Core> <Eigen/Geometry> <Eigen/Cholesky> <nlohmann/json.hpp> <catch2/catch.hpp>)
 
-# Per-case time limit. Under ASan + UBSan the contingent cases run 30-35x slower than in
-# Release (ConCERRT's 1000-execution honesty check: 18 s against 613 s, and over 900 s on a
-# slower afternoon of the same machine), so the sanitizer build allows an hour.
+# Per-case time limit. Under ASan + UBSan the contingent cases run 15-35x slower than in
+# Release (ConCERRT's 1000-execution honesty check took 409-742 s across sanitizer builds and
+# over 900 s on one slower afternoon of the same machine), so the sanitizer build allows an hour.
 if(ECE_SANITIZE)
   set(ECE_TEST_TIMEOUT 3600)
 else()
@@ -40,11 +40,11 @@ else()
 endif()
 
 # ece_add_test(<name> <sources...> [LIBS <libs...>] [COST <n>])
-# `-w NoTests` makes a case fail when its name matches no test: a ';' in a TEST_CASE name once
-# split the name into two ctest entries that each ran nothing and passed.
 # Builds test_<name> and registers its Catch2 test cases with ctest. COST (default 0) makes
 # `ctest -j` start the long cases first on a machine with no timing history (a fresh clone), so
-# they do not end up as the tail of the run.
+# they do not end up as the tail of the run. `-w NoTests` makes an entry fail when its name
+# matches no case: a ';' in a TEST_CASE name once split the name into two ctest entries that
+# each ran nothing and passed.
 function(ece_add_test name)
   cmake_parse_arguments(T "" "COST" "LIBS" ${ARGN})
   if(NOT T_COST)

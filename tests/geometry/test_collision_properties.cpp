@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "ece/geometry/collision.hpp"
@@ -168,4 +169,53 @@ TEST_CASE("a half-space as shape A is rejected with a message naming both shapes
                     Catch::Contains("halfspace") && Catch::Contains("box"));
   CHECK_THROWS_AS(collide(HalfSpace{}, I, HalfSpace{}, I, {.enable_contact = true}, r),
                   std::invalid_argument);
+}
+
+// aabb() works on raw doubles for speed; the Eigen expressions it replaced are the reference.
+// Bit-identical boxes keep every plan's bytes (the goldens), and each box must hold its shape.
+TEST_CASE("aabb() equals its Eigen form bit for bit and contains the shape", "[geometry]") {
+  std::mt19937_64 rng(7);
+  int differ = 0, outside = 0;
+  for (int i = 0; i < kPoses; ++i) {
+    const int kind = i % 3;
+    const Shape s = tst::randomShape(rng, kind);
+    const Pose X = tst::randomRigid(rng);
+    const Vec3 c = X.translation();
+    Vec3 r = Vec3::Zero();
+    double pad = 0.0;
+    if (kind == 0) {
+      pad = std::get<Sphere>(s).radius;
+    } else if (kind == 1) {
+      r = X.linear().cwiseAbs() * std::get<Box>(s).half_extents;
+    } else {
+      const auto& cap = std::get<Capsule>(s);
+      r = (X.linear().col(2) * cap.half_length).cwiseAbs();
+      pad = cap.radius;
+    }
+    const Vec3 lo = (c.array() - r.array() - pad).matrix();
+    const Vec3 hi = (c.array() + r.array() + pad).matrix();
+    const Aabb b = aabb(s, X);
+    if (std::memcmp(b.min.data(), lo.data(), sizeof(Vec3)) != 0 ||
+        std::memcmp(b.max.data(), hi.data(), sizeof(Vec3)) != 0)
+      ++differ;
+    // A point of the shape pushed as far as it goes along each axis lies in the box.
+    for (int a = 0; a < 3; ++a) {
+      for (double sign : {-1.0, 1.0}) {
+        Vec3 p = c;
+        if (kind == 1) {
+          const Vec3 d = X.linear().transpose() * (sign * Vec3::Unit(a));
+          p += X.linear() * d.cwiseSign().cwiseProduct(std::get<Box>(s).half_extents);
+        } else if (kind == 2) {
+          const auto& cap = std::get<Capsule>(s);
+          const double z = X.linear()(a, 2) * sign >= 0 ? cap.half_length : -cap.half_length;
+          p += X.linear().col(2) * z + sign * cap.radius * Vec3::Unit(a);
+        } else {
+          p += sign * pad * Vec3::Unit(a);
+        }
+        if (p[a] < b.min[a] - 1e-12 || p[a] > b.max[a] + 1e-12) ++outside;
+      }
+    }
+  }
+  CHECK(differ == 0);
+  CHECK(outside == 0);
 }

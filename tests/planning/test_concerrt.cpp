@@ -33,45 +33,44 @@ void withPlanner(std::uint64_t seed, std::int64_t iterations, F&& f) {
 
 using ece::test::acyclicFrom;
 
-}  // namespace
-
-TEST_CASE("ConCERRT: a contingent policy where CERRT has none - graph and P(pi) are consistent") {
-  withPlanner<ep::ConCerrtVariant>(1, 20000, [](const auto& pl, const auto& problem) {
-    const auto& g = pl.policy();
-    const double p = pl.probability();
-    CHECK(p > 0.1);
-    CHECK(p <= 1.0);
-    std::vector<int> state(static_cast<std::size_t>(g.size()), 0);
-    REQUIRE(acyclicFrom(g, g.root(), state));
-    // P(b) = Σ p_o·P(target); outcome masses are shares of N = 20 particles, at least the floor.
-    bool branched = false;
-    for (int i = 0; i < g.size(); ++i) {
-      const auto& n = g.node(i);
-      if (n.kind != ep::PolicyNodeKind::Connected) continue;
-      double mass = 0.0, share = 0.0, expect = 0.0;
-      for (const auto& o : n.outcomes) {
-        CHECK(o.share >= 0.1 - 1e-12);
-        CHECK(o.share * 20 == Approx(std::round(o.share * 20)));
-        CHECK(o.probability >= 0.0);
-        mass += o.probability;
-        share += o.share;
-        expect += o.probability * g.probability(o.target);
-      }
-      CHECK(share == Approx(1.0));  // small parts merge: no mass is dropped
-      branched = branched || n.outcomes.size() > 1;
-      CHECK(mass <= 1.0 + 1e-12);  // verified: the draws that reached the node, some lost
-      CHECK(g.probability(i) == Approx(expect));
+// The graph of a ConCERRT policy: acyclic, P(b) = Σ p_o·P(target), outcome masses that are
+// shares of N = 20 particles (at least the 0.1 floor), branches that carry tactile patch names.
+template <class Pl>
+void checkConsistent(const Pl& pl) {
+  const auto& g = pl.policy();
+  const double p = pl.probability();
+  CHECK(p > 0.1);
+  CHECK(p <= 1.0);
+  std::vector<int> state(static_cast<std::size_t>(g.size()), 0);
+  REQUIRE(acyclicFrom(g, g.root(), state));
+  bool branched = false;
+  for (int i = 0; i < g.size(); ++i) {
+    const auto& n = g.node(i);
+    if (n.kind != ep::PolicyNodeKind::Connected) continue;
+    double mass = 0.0, share = 0.0, expect = 0.0;
+    for (const auto& o : n.outcomes) {
+      CHECK(o.share >= 0.1 - 1e-12);
+      CHECK(o.share * 20 == Approx(std::round(o.share * 20)));
+      CHECK(o.probability >= 0.0);
+      mass += o.probability;
+      share += o.share;
+      expect += o.probability * g.probability(o.target);
     }
-    CHECK(branched);  // a contingency, not a sequence
-    const auto j = ea::planJson(pl);
-    CHECK(j["p_pi"].template get<double>() == Approx(p));
-    CHECK(j["policy"]["nodes"].size() == static_cast<std::size_t>(g.size()));
-    const std::string svg = ece::viz::drawPolicy(j);
-    CHECK(svg.find("<svg") == 0);
-    CHECK(svg.find("left_") != std::string::npos);  // branches carry tactile patch names
-    (void)problem;
-  });
+    CHECK(share == Approx(1.0));  // small parts merge: no mass is dropped
+    branched = branched || n.outcomes.size() > 1;
+    CHECK(mass <= 1.0 + 1e-12);  // verified: the draws that reached the node, some lost
+    CHECK(g.probability(i) == Approx(expect));
+  }
+  CHECK(branched);  // a contingency, not a sequence
+  const auto j = ea::planJson(pl);
+  CHECK(j["p_pi"].template get<double>() == Approx(p));
+  CHECK(j["policy"]["nodes"].size() == static_cast<std::size_t>(g.size()));
+  const std::string svg = ece::viz::drawPolicy(j);
+  CHECK(svg.find("<svg") == 0);
+  CHECK(svg.find("left_") != std::string::npos);  // branches carry tactile patch names
 }
+
+}  // namespace
 
 TEST_CASE("ConCERRT: the same seed gives the same policy byte for byte") {
   std::string a, b;
@@ -98,12 +97,13 @@ struct Honesty {
 Honesty honesty(std::uint64_t seed) {
   Honesty h;
   withPlanner<ep::ConCerrtVariant>(seed, 20000, [&](const auto& pl, const auto& problem) {
+    checkConsistent(pl);
     h.p = pl.probability();
     ea::ExecuteOptions eo;
     eo.trials = 1000;
     eo.seed = 77;
     h.rep = ea::executeContingent(pl, eo);
-    // The same loop through the JSON that `ece execute` reads.
+    // The same loop through the JSON that `ece execute` reads: the same draws, the same count.
     const auto rep_json = ea::executePolicyJson(problem, ea::planJson(pl), eo);
     CHECK(rep_json.successes == h.rep.successes);
     std::printf("seed %d: P(pi) %.3f executed %.3f [%.3f, %.3f]\n", static_cast<int>(seed), h.p,
@@ -116,8 +116,9 @@ Honesty honesty(std::uint64_t seed) {
 // P(π) is the planner's own Monte-Carlo estimate (M = 4000 fresh draws pushed through π at the
 // end of solve); the 1000 executions use an independent stream. Both carry sampling error
 // (≈ 0.008 and ≈ 0.016 here), so agreement within the Wilson interval is expected for ~93 % of
-// seeds; these two (the seeds this test had before the fix) pass deterministically.
-TEST_CASE("honesty of P(pi): 1000 executions agree with it within the Wilson interval") {
+// seeds; these two (the seeds this test had before the fix) pass deterministically. One case
+// for the graph and its honesty: each 20 000-iteration plan is the expensive part, made once.
+TEST_CASE("ConCERRT: a consistent contingent policy whose P(pi) 1000 executions confirm") {
   for (std::uint64_t seed : {1u, 3u}) {
     const auto h = honesty(seed);
     REQUIRE(h.p > 0.0);

@@ -14,7 +14,10 @@ using ece::planning::CeetBalance;
 using ece::planning::PlannerStatus;
 
 ece::scene::Problem load(const char* name) {
-  auto p = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/" + name + ".json");
+  // Appended, not chained with +: GCC 12 warns falsely (-Warray-bounds) on string&& + literal.
+  std::string path = ECE_DATA_DIR;
+  path.append("/problems/").append(name).append(".json");
+  auto p = ece::io::loadProblem(path);
   // As test_cerrt: the bundled paper noise σ = 0.2 has no conformant solution (docs/planning.md).
   if (p.robot.type == "planar_gripper") {
     p.noise = ece::scene::NoiseKind::GainError;

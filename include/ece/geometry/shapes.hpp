@@ -75,24 +75,38 @@ struct Aabb {
 
 /// World-frame bounding box of a placed shape. A half-space is unbounded except where its
 /// normal is axis-aligned, where one side of the box is exact.
+//
+// On raw doubles (column-major 4x4: R(i, j) = m[4j + i], t = m[12..14]): every collision query
+// boxes each robot body, and the Eigen form of the box case, |R| * h, was 40 % of a contingent
+// planning test's time under the sanitizers (a temporary per block, each access checked). The
+// sums keep Eigen's order, rows 0-1 as (a0 + a1) + a2 and row 2 as a0 + (a1 + a2), so the boxes,
+// and every plan built on them, stay bit-identical (tests/geometry compares the two forms).
 inline Aabb aabb(const Shape& shape, const Pose& pose) {
   constexpr double inf = std::numeric_limits<double>::infinity();
+  const double* m = pose.matrix().data();
   return std::visit(
       [&](const auto& s) -> Aabb {
         using S = std::decay_t<decltype(s)>;
-        const Vec3 c = pose.translation();
         if constexpr (std::is_same_v<S, Sphere>) {
-          return {c.array() - s.radius, c.array() + s.radius};
+          const double r = s.radius;
+          return {Vec3(m[12] - r, m[13] - r, m[14] - r), Vec3(m[12] + r, m[13] + r, m[14] + r)};
         } else if constexpr (std::is_same_v<S, Box>) {
-          const Vec3 r = pose.linear().cwiseAbs() * s.half_extents;
-          return {c - r, c + r};
+          const double* h = s.half_extents.data();
+          const double r0 = (std::abs(m[0]) * h[0] + std::abs(m[4]) * h[1]) + std::abs(m[8]) * h[2];
+          const double r1 = (std::abs(m[1]) * h[0] + std::abs(m[5]) * h[1]) + std::abs(m[9]) * h[2];
+          const double r2 =
+              std::abs(m[2]) * h[0] + (std::abs(m[6]) * h[1] + std::abs(m[10]) * h[2]);
+          return {Vec3(m[12] - r0, m[13] - r1, m[14] - r2),
+                  Vec3(m[12] + r0, m[13] + r1, m[14] + r2)};
         } else if constexpr (std::is_same_v<S, Capsule>) {
-          const Vec3 r = (pose.linear().col(2) * s.half_length).cwiseAbs();
-          return {c.array() - r.array() - s.radius, c.array() + r.array() + s.radius};
+          const double r0 = std::abs(m[8] * s.half_length), r1 = std::abs(m[9] * s.half_length),
+                       r2 = std::abs(m[10] * s.half_length), r = s.radius;
+          return {Vec3(m[12] - r0 - r, m[13] - r1 - r, m[14] - r2 - r),
+                  Vec3(m[12] + r0 + r, m[13] + r1 + r, m[14] + r2 + r)};
         } else {
           Aabb b{Vec3::Constant(-inf), Vec3::Constant(inf)};
           const Vec3 n = pose.linear() * s.normal;
-          const double d = s.offset + n.dot(c);
+          const double d = s.offset + n.dot(pose.translation());
           for (int i = 0; i < 3; ++i) {
             if (std::abs(std::abs(n[i]) - 1.0) < 1e-12) {
               if (n[i] > 0)
