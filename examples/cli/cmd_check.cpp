@@ -37,7 +37,7 @@ const char* sensorName(ece::scene::SensorKind k) {
 }
 
 void runCheck(const CheckOptions& opt) {
-  const ece::scene::Problem p = ece::io::loadProblem(opt.problem);
+  const ece::scene::Problem p = ece::io::loadProblem(opt.problem, ece::cli::readLimits());
   bool ok = true;
   nlohmann::ordered_json doc;
   ece::io::visitRobot(p.robot, [&](const auto& robot) {

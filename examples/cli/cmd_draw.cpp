@@ -18,7 +18,7 @@ struct DrawOptions {
 };
 
 void runDraw(const DrawOptions& opt) {
-  const ece::scene::Problem p = ece::io::loadProblem(opt.problem);
+  const ece::scene::Problem p = ece::io::loadProblem(opt.problem, ece::cli::readLimits());
   const std::string svg = ece::io::visitRobot(p.robot, [&](const auto& robot) {
     using R = std::decay_t<decltype(robot)>;
     ece::io::toConfiguration<R>(p.start.mean, p.file + ": /start/mean");

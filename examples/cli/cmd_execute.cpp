@@ -4,13 +4,13 @@
 // The noise model is the problem file's, replaced by the plan's "execution_model" (written by
 // `ece plan`), replaced by --noise / --sigma-motion / --sigma-init. Exit codes: 0 done, 2 invalid
 // input.
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "command.hpp"
 #include "ece/app/execute_problem.hpp"
 #include "ece/app/execution.hpp"
+#include "ece/io/json_file.hpp"
 #include "ece/io/problem_io.hpp"
 #include "noise_overrides.hpp"
 
@@ -24,22 +24,12 @@ struct ExecuteCliOptions {
   bool json = false, open_loop = false;
 };
 
-nlohmann::ordered_json readPlan(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument(path + ": cannot open plan file");
-  try {
-    return nlohmann::ordered_json::parse(f);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": malformed plan JSON: " + e.what());
-  }
-}
-
 void runExecute(const ExecuteCliOptions& o) {
   if (o.trials <= 0)
     throw std::invalid_argument("--trials: expected a positive number, got " +
                                 std::to_string(o.trials));
-  ece::scene::Problem p = ece::io::loadProblem(o.problem);
-  const auto plan = readPlan(o.plan);
+  ece::scene::Problem p = ece::io::loadProblem(o.problem, ece::cli::readLimits());
+  const auto plan = ece::io::readJsonFile(o.plan, ece::cli::readLimits());
   ece::app::ExecutionReport r;
   try {
     ece::app::checkPlanMatches(p, plan);  // robot and problem first, then the model

@@ -63,7 +63,7 @@ void writeSvgs(const PlanOptions& o, const ece::scene::Problem& p,
 void runPlan(const PlanOptions& o, bool seed_given) {
   ece::scene::Problem p;
   try {
-    p = ece::io::loadProblem(o.problem);
+    p = ece::io::loadProblem(o.problem, ece::cli::readLimits());
     applyOverrides(o, p);
   } catch (const std::exception& e) {
     throw CLI::RuntimeError(e.what(), 2);

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "ece/io/bounded_read.hpp"
+
 namespace ece::cli {
 
 struct Command {
@@ -25,6 +27,12 @@ struct Command {
 inline std::vector<Command>& registry() {
   static std::vector<Command> commands;
   return commands;
+}
+
+/// The bounds every file a command reads obeys; the global `--max-file-size` raises the cap.
+inline io::ReadLimits& readLimits() {
+  static io::ReadLimits limits;
+  return limits;
 }
 
 struct Register {

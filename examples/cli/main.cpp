@@ -9,6 +9,13 @@ int main(int argc, char** argv) {
   CLI::App app{"ece — motion generation with environmental constraints"};
   app.set_version_flag("--version", "ece 0.1.0");
   app.require_subcommand(1);
+  // Global, so it may follow the subcommand too (fallthrough): `ece plan big.json
+  // --max-file-size 1GiB`. A size may carry a unit (KiB, MiB, GiB; kB = 1000 bytes).
+  app.add_option("--max-file-size", ece::cli::readLimits().max_bytes,
+                 "Largest input file read, in bytes (default 64 MiB)")
+      ->transform(CLI::AsSizeValue(true))  // true: kB = 1000, KiB = 1024
+      ->check(CLI::PositiveNumber);
+  app.fallthrough();
   auto& commands = ece::cli::registry();
   std::sort(commands.begin(), commands.end(),
             [](const auto& a, const auto& b) { return a.name < b.name; });

@@ -30,8 +30,19 @@ ece_cli_expect(unknown_planner 1[0-9][0-9] "--planner: .*foo" plan ${P}/gripper_
 ece_cli_expect(zero_time_budget 2 "--time-limit: expected a positive number of seconds, got 0" plan ${P}/gripper_pomdp.json --time-limit 0)
 ece_cli_expect(negative_time_budget 1[0-9][0-9] "--time-limit.*-1" plan ${P}/gripper_pomdp.json --time-limit -1)
 ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/missing_goal.json --trials 0)
-ece_cli_expect(plan_missing 2 "cannot open plan file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
+ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
 ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected check" fly)
+
+# The bounded reader (ece/io/bounded_read.hpp): 100 000 nested arrays once overflowed the
+# parser's stack (SIGSEGV), and a scene naming an endless device was read until memory ran out.
+string(REPEAT "[" 100000 open)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/deep.json "${open}")
+ece_cli_expect(deep_nesting 2 "deep.json: JSON nested deeper than 128 levels" check ${CMAKE_CURRENT_BINARY_DIR}/deep.json)
+ece_cli_expect(deep_plan 2 "deep.json: JSON nested deeper" execute ${P}/gripper_pomdp.json ${CMAKE_CURRENT_BINARY_DIR}/deep.json)
+ece_cli_expect(device_scene 2 "/dev/zero: is not a regular file" plan ${B}/scene_device.json --time-limit 5)
+ece_cli_expect(directory 2 "is a directory" check ${B})
+ece_cli_expect(max_file_size 2 "gripper_pomdp.json: file of [0-9]+ bytes exceeds the limit of 100 bytes" check ${P}/gripper_pomdp.json --max-file-size 100)
+ece_cli_expect(max_file_size_unit 0 "gripper_pomdp" check ${P}/gripper_pomdp.json --max-file-size 1MiB)
 
 # The happy path still works and prints its seed.
 ece_cli_expect(plan_gripper_pomdp 0 "seed +1.*EXACT_SOLUTION" plan ${P}/gripper_pomdp.json --seed 1 --time-limit 30)

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "ece/core/config.hpp"
+#include "ece/io/bounded_read.hpp"
 #include "ece/io/load_error.hpp"
 #include "ece/io/scene_io.hpp"
 #include "ece/scene/problem.hpp"
@@ -22,13 +23,14 @@ namespace ece::io {
 /// Degrees of freedom of a robot type name, or -1 when the type is unknown.
 ECE_INLINE int robotDof(const std::string& type);
 
-/// Loads a problem file and the scene it names (a path relative to the problem file).
-/// Throws LoadError naming the file, the JSON pointer and the value.
-ECE_INLINE scene::Problem loadProblem(const std::string& path);
+/// Loads a problem file and the scene it names (a path relative to the problem file), both
+/// within `limits`. Throws LoadError naming the file, the JSON pointer and the value.
+ECE_INLINE scene::Problem loadProblem(const std::string& path, const ReadLimits& limits = {});
 
 /// Parses a problem from JSON text; `file` names it in messages and anchors a relative scene
 /// path.
-ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file);
+ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
+                                           const ReadLimits& limits = {});
 
 }  // namespace ece::io
 

@@ -12,6 +12,7 @@
 
 #include "ece/core/config.hpp"
 #include "ece/geometry/shapes.hpp"
+#include "ece/io/bounded_read.hpp"
 #include "ece/io/load_error.hpp"
 #include "ece/scene/scene.hpp"
 
@@ -20,8 +21,9 @@ namespace ece::io {
 /// Rotation from roll, pitch, yaw (radians), fixed axes x then y then z.
 ECE_INLINE geometry::Mat3 rotationRpy(const geometry::Vec3& rpy);
 
-/// Loads a scene file. Throws LoadError naming the file, the JSON pointer and the value.
-ECE_INLINE scene::Scene loadScene(const std::string& path);
+/// Loads a scene file within `limits`. Throws LoadError naming the file, the JSON pointer and
+/// the value.
+ECE_INLINE scene::Scene loadScene(const std::string& path, const ReadLimits& limits = {});
 
 }  // namespace ece::io
 

@@ -1,7 +1,7 @@
 // ece/io/detail/json_reader.hpp — checked access to a parsed JSON document.
 //
 // Usage:
-//   ece::io::detail::Doc doc = ece::io::detail::readDocument(path);   // LoadError on failure
+//   ece::io::detail::Doc doc = ece::io::detail::readDocument(path, limits);  // LoadError
 //   ece::io::detail::Node root{doc.file, doc.root, ""};
 //   double s = root.child("planner").optional("step").value_or(0.01) ...
 //
@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -21,6 +20,7 @@
 #include <sstream>
 #include <string>
 
+#include "ece/io/bounded_read.hpp"
 #include "ece/io/load_error.hpp"
 
 namespace ece::io::detail {
@@ -183,18 +183,13 @@ struct Doc {
   json root;
 };
 
-/// Reads and parses a JSON file (comments allowed). Missing files and malformed JSON become a
-/// LoadError; a syntax error carries the line and column of the offending byte.
-inline Doc readDocument(const std::string& path) {
-  Doc doc{path, {}};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path, "", "cannot open file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw LoadError(path, "", "cannot read file");
-  const std::string text = ss.str();
+/// Parses JSON text (comments allowed) read from `file`, after checking its nesting depth.
+/// Malformed JSON becomes a LoadError carrying the line and column of the offending byte.
+template <class Json = json>
+Json parseDocument(const std::string& file, const std::string& text, const ReadLimits& limits) {
+  checkJsonDepth(file, text, limits.max_depth);
   try {
-    doc.root = json::parse(text, nullptr, true, true);
+    return Json::parse(text, nullptr, true, true);
   } catch (const json::parse_error& e) {
     // e.byte is 1-based and points at the last byte read.
     std::size_t line = 1, column = 1;
@@ -210,7 +205,7 @@ inline Doc readDocument(const std::string& path) {
     std::string why = e.what();
     const auto colon = why.rfind(": ");
     if (colon != std::string::npos) why = why.substr(colon + 2);
-    throw LoadError(path, "",
+    throw LoadError(file, "",
                     "malformed JSON at line " + std::to_string(line) + ", column " +
                         std::to_string(column) + ": " + why);
   } catch (const json::exception& e) {
@@ -218,9 +213,13 @@ inline Doc readDocument(const std::string& path) {
     std::string why = e.what();
     const auto bracket = why.find("] ");
     if (bracket != std::string::npos) why = why.substr(bracket + 2);
-    throw LoadError(path, "", "malformed JSON: " + why + " (numbers must be finite doubles)");
+    throw LoadError(file, "", "malformed JSON: " + why + " (numbers must be finite doubles)");
   }
-  return doc;
+}
+
+/// Reads a JSON file through the bounds of ece/io/bounded_read.hpp and parses it.
+inline Doc readDocument(const std::string& path, const ReadLimits& limits) {
+  return Doc{path, parseDocument(path, readFileBounded(path, limits), limits)};
 }
 
 }  // namespace ece::io::detail

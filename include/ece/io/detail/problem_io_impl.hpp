@@ -57,7 +57,8 @@ inline void parsePlanner(const Node& n, scene::PlannerParams& p) {
   if (auto v = n.optional("min_branch_probability")) p.min_branch_probability = v->inRange(0, 1);
 }
 
-inline scene::Problem parseProblem(const Node& root, const std::string& file) {
+inline scene::Problem parseProblem(const Node& root, const std::string& file,
+                                   const ReadLimits& limits) {
   root.requireObject();
   root.allowOnly(
       {"name", "robot", "scene", "start", "goal", "sigma_motion", "sensor", "noise", "planner"});
@@ -93,7 +94,7 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file) {
             .lexically_normal();
     if (!std::filesystem::exists(path))
       sc.failValue("scene file not found (resolved to " + path.string() + ")");
-    p.scene = loadScene(path.string());
+    p.scene = loadScene(path.string(), limits);
   } else if (sc.value->is_object()) {
     p.scene = parseScene(sc, p.name);
   } else {
@@ -139,23 +140,19 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file) {
 
 }  // namespace detail
 
-/// Loads a problem file and the scene it names (a path relative to the problem file).
-/// Throws LoadError naming the file, the JSON pointer and the value.
-ECE_INLINE scene::Problem loadProblem(const std::string& path) {
-  const detail::Doc doc = detail::readDocument(path);
-  return detail::parseProblem(detail::Node{&doc.file, &doc.root, ""}, path);
+/// Loads a problem file and the scene it names (a path relative to the problem file), both
+/// within `limits`. Throws LoadError naming the file, the JSON pointer and the value.
+ECE_INLINE scene::Problem loadProblem(const std::string& path, const ReadLimits& limits) {
+  const detail::Doc doc = detail::readDocument(path, limits);
+  return detail::parseProblem(detail::Node{&doc.file, &doc.root, ""}, path, limits);
 }
 
 /// Parses a problem from JSON text; `file` names it in messages and anchors a relative scene
 /// path.
-ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file) {
-  detail::json root;
-  try {
-    root = detail::json::parse(text, nullptr, true, true);
-  } catch (const detail::json::exception& e) {
-    throw LoadError(file, "", std::string("malformed JSON: ") + e.what());
-  }
-  return detail::parseProblem(detail::Node{&file, &root, ""}, file);
+ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
+                                           const ReadLimits& limits) {
+  const detail::json root = detail::parseDocument(file, text, limits);
+  return detail::parseProblem(detail::Node{&file, &root, ""}, file, limits);
 }
 
 }  // namespace ece::io

@@ -123,9 +123,9 @@ inline scene::Scene parseScene(const Node& root, const std::string& default_name
 
 }  // namespace detail
 
-/// Loads a scene file. Throws LoadError naming the file, the JSON pointer and the value.
-ECE_INLINE scene::Scene loadScene(const std::string& path) {
-  const detail::Doc doc = detail::readDocument(path);
+/// Loads a scene file within `limits`. Throws LoadError naming the file, pointer and value.
+ECE_INLINE scene::Scene loadScene(const std::string& path, const ReadLimits& limits) {
+  const detail::Doc doc = detail::readDocument(path, limits);
   return detail::parseScene(detail::Node{&doc.file, &doc.root, ""},
                             std::filesystem::path(path).stem().string());
 }
