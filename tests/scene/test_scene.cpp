@@ -127,6 +127,24 @@ TEST_CASE("clearance equals the brute-force minimum signed distance", "[scene][c
   REQUIRE(std::isinf(scene::Scene("empty", {}, {}).clearance(Vec3::Zero())));
 }
 
+// "auto" surfaces ask the BVH for the distance to every obstacle but the face's own; pruning
+// may not change the answer by even an ulp, or a surface decision at a boundary could flip.
+TEST_CASE("clearance(p, skip) is exactly the minimum over every other obstacle", "[scene]") {
+  std::mt19937_64 rng(29);
+  const scene::Scene sc = randomScene(rng, 300, true);
+  const auto obs = sc.obstacles();
+  const int n = static_cast<int>(obs.size());
+  for (int q = 0; q < 3000; ++q) {
+    const Vec3 p = randomPose(rng, 5.5, false).translation();
+    const int skip = q % (n + 1) - 1;  // -1 (none) and each obstacle in turn
+    double want = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+      if (i != skip)
+        want = std::min(want, scene::detail::pointSignedDistance(obs[i].shape, obs[i].pose, p));
+    REQUIRE(sc.clearance(p, skip) == want);
+  }
+}
+
 TEST_CASE("surfaceOf maps a contact on each box face to that face", "[scene][surfaces]") {
   std::mt19937_64 rng(17);
   for (int trial = 0; trial < 20; ++trial) {

@@ -62,8 +62,9 @@ class Scene {
   /// Indices of obstacles whose bounding box overlaps `box` grown by `margin` (broad phase).
   void candidates(const geometry::Aabb& box, double margin, std::vector<int>& out) const;
 
-  /// Distance from point p to the nearest obstacle (negative inside one).
-  double clearance(const geometry::Vec3& p) const;
+  /// Distance from point p to the nearest obstacle other than `skip` (negative inside one):
+  /// the minimum over all obstacles, exactly, in O(log n) for a scene of small obstacles.
+  double clearance(const geometry::Vec3& p, int skip = -1) const;
 
   /// Index of the surface of `obstacle` whose plane best matches the contact (normal within
   /// tolerance and point on the plane), or -1.

@@ -86,22 +86,19 @@ inline Surface halfSpacePlane(const std::vector<Obstacle>& obstacles, int index)
 
 namespace detail {
 
-inline double othersDistance(const std::vector<Obstacle>& obstacles, int self,
-                             const geometry::Vec3& p) {
-  double d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < static_cast<int>(obstacles.size()); ++i)
-    if (i != self)
-      d = std::min(d, scene::detail::pointSignedDistance(obstacles[i].shape, obstacles[i].pose, p));
-  return d;
+/// Distance from p to the nearest obstacle other than `self`, through the scene's BVH (a scan
+/// of every obstacle per sample made "auto" surfaces quadratic: 56 s for 1 000 boxes).
+inline double othersDistance(const Scene& index, int self, const geometry::Vec3& p) {
+  return index.clearance(p, self);
 }
 
 /// Sphere-traces a ray; true when it leaves `bounds` without touching an obstacle.
-inline bool rayEscapes(const std::vector<Obstacle>& obstacles, int self,
-                       const geometry::Aabb& bounds, geometry::Vec3 p, const geometry::Vec3& dir) {
+inline bool rayEscapes(const Scene& index, int self, const geometry::Aabb& bounds, geometry::Vec3 p,
+                       const geometry::Vec3& dir) {
   for (int it = 0; it < 10000; ++it) {
     if ((p.array() < bounds.min.array()).any() || (p.array() > bounds.max.array()).any())
       return true;
-    const double d = othersDistance(obstacles, self, p);
+    const double d = othersDistance(index, self, p);
     if (d < 1e-6) return false;
     p += std::max(d, 1e-4) * dir;
   }
@@ -114,12 +111,9 @@ inline bool rayEscapes(const std::vector<Obstacle>& obstacles, int self,
 inline std::vector<Surface> autoSurfaces(const std::vector<Obstacle>& obstacles, bool planar) {
   constexpr int kSamples = 20;
   constexpr double kPush = 1e-4;
-  constexpr double kMinExposed = 0.02;  // m of exposed edge in a planar scene
-  geometry::Aabb bounds;
-  for (const auto& o : obstacles) {
-    const geometry::Aabb b = geometry::aabb(o.shape, o.pose);
-    if (b.min.allFinite() && b.max.allFinite()) bounds.extend(b);
-  }
+  constexpr double kMinExposed = 0.02;           // m of exposed edge in a planar scene
+  const Scene index("surfaces", obstacles, {});  // the broad phase for the distance queries
+  const geometry::Aabb& bounds = index.bounds();
   std::vector<Surface> out;
   for (int i = 0; i < static_cast<int>(obstacles.size()); ++i) {
     if (std::holds_alternative<geometry::HalfSpace>(obstacles[i].shape)) {
@@ -145,9 +139,9 @@ inline std::vector<Surface> autoSurfaces(const std::vector<Obstacle>& obstacles,
         int free_samples = 0;
         for (int a = 0; a < n; ++a) {
           const geometry::Vec3 p = base + (a + 0.5) / n * e;
-          if (detail::othersDistance(obstacles, i, p) < 0) continue;
+          if (detail::othersDistance(index, i, p) < 0) continue;
           ++free_samples;
-          inward = inward || !detail::rayEscapes(obstacles, i, bounds, p, dir);
+          inward = inward || !detail::rayEscapes(index, i, bounds, p, dir);
         }
         exposed = free_samples * e.norm() / n >= kMinExposed;
       } else {
@@ -155,7 +149,7 @@ inline std::vector<Surface> autoSurfaces(const std::vector<Obstacle>& obstacles,
           for (int b = 0; b < kSamples && !exposed; ++b) {
             const geometry::Vec3 p = f.polygon[0] + (a + 0.5) / kSamples * u +
                                      (b + 0.5) / kSamples * v + kPush * f.normal;
-            exposed = detail::othersDistance(obstacles, i, p) >= 0;
+            exposed = detail::othersDistance(index, i, p) >= 0;
           }
       }
       if (!exposed) continue;

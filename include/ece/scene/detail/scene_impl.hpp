@@ -136,20 +136,26 @@ ECE_INLINE void Scene::candidates(const geometry::Aabb& box, double margin,
   std::sort(out.begin(), out.end());
 }
 
-ECE_INLINE double Scene::clearance(const geometry::Vec3& p) const {
+// Depth-first with the box distance as a lower bound, nearer child first. A node is skipped
+// only when its bound exceeds the best distance by more than rounding (1e-9 m), so the result
+// is the exact minimum a scan of every obstacle would give, not one an ulp above it.
+ECE_INLINE double Scene::clearance(const geometry::Vec3& p, int skip) const {
+  constexpr double kRounding = 1e-9;
   double best = std::numeric_limits<double>::infinity();
   for (int i : unbounded_)
-    best = std::min(best, detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p));
+    if (i != skip)
+      best =
+          std::min(best, detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p));
   if (nodes_.empty()) return best;
-  // Depth-first with the box distance as a lower bound; nearer child first.
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (detail::boxDistance(node.box, p) >= best) continue;
+    if (detail::boxDistance(node.box, p) - kRounding > best) continue;
     if (node.left < 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
+        if (order_[k] == skip) continue;
         const Obstacle& o = obstacles_[order_[k]];
         best = std::min(best, detail::pointSignedDistance(o.shape, o.pose, p));
       }

@@ -1,0 +1,1 @@
+ece_add_bench(scene_load bench_scene_load.cpp)
