@@ -1,6 +1,5 @@
 // `ece draw PROBLEM -o FILE.svg`: the scene with the robot at start and goal (sensor patches
 // highlighted); the planar gripper in a top view, the WAM in side and front views.
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -25,9 +24,7 @@ void runDraw(const DrawOptions& opt) {
     ece::io::toConfiguration<R>(p.goal.configuration, p.file + ": /goal/configuration");
     return ece::viz::drawProblem(robot, p, opt.width);
   });
-  std::ofstream out(opt.output);
-  if (!out) throw CLI::RuntimeError("cannot write " + opt.output, 2);
-  out << svg;
+  ece::cli::writeOutput(opt.output, svg);
   std::cerr << "wrote " << opt.output << "\n";
 }
 

@@ -5,7 +5,6 @@
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -37,6 +36,8 @@ void run(const PileArgs& a) {
   TrialConfig base;
   base.rule = a.rule == "physical" ? CombineRule::Physical : CombineRule::PyBullet;
   base.kappa = a.kappa;
+  ece::cli::checkOutputPath(a.plot);
+  ece::cli::checkOutputPath(a.svg);
   base.dt_scale = a.dt_scale;
   Study st = makeStudy(a.hypothesis, base, a.balls);
   if (a.only >= 0) {
@@ -57,8 +58,8 @@ void run(const PileArgs& a) {
   });
   std::cerr << "\n";
   const nlohmann::ordered_json doc = studyReport(st, out);
-  if (!a.plot.empty()) std::ofstream(a.plot) << ece::viz::studyRatePlot(st, out);
-  if (!a.svg.empty()) std::ofstream(a.svg) << ece::viz::studyTopViews(st, out);
+  if (!a.plot.empty()) ece::cli::writeOutput(a.plot, ece::viz::studyRatePlot(st, out));
+  if (!a.svg.empty()) ece::cli::writeOutput(a.svg, ece::viz::studyTopViews(st, out));
   if (a.json)
     std::cout << doc.dump(2) << "\n";
   else

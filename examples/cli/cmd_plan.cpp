@@ -4,7 +4,6 @@
 // ConCEET, or the uncertainty-unaware "rrt" baseline) and writes the plan or policy as JSON; it
 // records the noise model it is to be executed under (`ece execute`).
 // Exit codes: 0 solved, 3 no exact solution (timeout), 2 invalid input, start or goal.
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -37,9 +36,7 @@ void applyOverrides(const PlanOptions& o, ece::scene::Problem& p) {
 }
 
 void writeJson(const std::string& path, const nlohmann::ordered_json& j) {
-  std::ofstream f(path);
-  if (!f) throw CLI::RuntimeError("cannot write " + path, 2);
-  f << j.dump(2) << "\n";
+  ece::cli::writeOutput(path, j.dump(2) + "\n");
 }
 
 /// The tree (with particle clouds and the solution) and/or the plan alone, as SVG.
@@ -51,9 +48,7 @@ void writeSvgs(const PlanOptions& o, const ece::scene::Problem& p,
       if (path.empty()) return;
       ece::viz::TreeDrawingStyle st;
       st.plan_only = plan_only;
-      std::ofstream f(path);
-      if (!f) throw CLI::RuntimeError("cannot write " + path, 2);
-      f << ece::viz::drawTree(robot, p, verts, st);
+      ece::cli::writeOutput(path, ece::viz::drawTree(robot, p, verts, st));
     };
     write(o.svg, false);
     write(o.plan_svg, true);
@@ -68,6 +63,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   } catch (const std::exception& e) {
     throw CLI::RuntimeError(e.what(), 2);
   }
+  for (const auto* out : {&o.output, &o.tree, &o.svg, &o.plan_svg}) ece::cli::checkOutputPath(*out);
   if (o.time_limit == 0.0)  // a zero budget can only time out: say so instead of planning
     throw CLI::RuntimeError("--time-limit: expected a positive number of seconds, got 0", 2);
   ece::app::SolveOptions so;
@@ -88,9 +84,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   r.plan["execution_model"] = ece::app::executionModelJson(p);
   if (!o.output.empty()) writeJson(o.output, r.plan);
   if (r.plan.contains("policy") && !o.svg.empty()) {  // contingent: the policy graph
-    std::ofstream f(o.svg);
-    if (!f) throw CLI::RuntimeError("cannot write " + o.svg, 2);
-    f << ece::viz::drawPolicy(r.plan);
+    ece::cli::writeOutput(o.svg, ece::viz::drawPolicy(r.plan));
   } else if (!o.svg.empty() || !o.plan_svg.empty()) {
     writeSvgs(o, p, r.tree);
   }
@@ -103,6 +97,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     doc["planner"] = o.planner;
     doc["seed"] = r.seed;
     doc["status"] = status;
+    doc["stop_reason"] = std::string(ece::planning::stopReasonName(r.stop_reason));
     doc["time"] = r.time;
     doc["iterations"] = r.iterations;
     doc["tree_size"] = r.tree_size;
@@ -110,7 +105,8 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     std::cout << doc.dump(2) << "\n";
   } else {
     std::cout << "problem     " << p.name << "\nplanner     " << o.planner << "\nseed        "
-              << r.seed << "\nstatus      " << status << "\ntime        " << r.time
+              << r.seed << "\nstatus      " << status << "\nstopped by  "
+              << ece::planning::stopReasonName(r.stop_reason) << "\ntime        " << r.time
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
               << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
   }

@@ -11,10 +11,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "ece/io/atomic_write.hpp"
 #include "ece/io/bounded_read.hpp"
 
 namespace ece::cli {
@@ -33,6 +36,24 @@ inline std::vector<Command>& registry() {
 inline io::ReadLimits& readLimits() {
   static io::ReadLimits limits;
   return limits;
+}
+
+/// Writes an output file atomically (ece/io/atomic_write.hpp); a failure exits with code 2.
+inline void writeOutput(const std::string& path, std::string_view text) {
+  try {
+    io::writeFileAtomic(path, text);
+  } catch (const std::exception& e) {
+    throw CLI::RuntimeError(e.what(), 2);
+  }
+}
+
+/// Refuses, before any long work, an output path whose directory does not exist.
+inline void checkOutputPath(const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw CLI::RuntimeError(path + ": cannot write: directory " + dir.string() + " does not exist",
+                            2);
 }
 
 struct Register {

@@ -44,5 +44,15 @@ ece_cli_expect(directory 2 "is a directory" check ${B})
 ece_cli_expect(max_file_size 2 "gripper_pomdp.json: file of [0-9]+ bytes exceeds the limit of 100 bytes" check ${P}/gripper_pomdp.json --max-file-size 100)
 ece_cli_expect(max_file_size_unit 0 "gripper_pomdp" check ${P}/gripper_pomdp.json --max-file-size 1MiB)
 
+# Outputs are written atomically (ece/io/atomic_write.hpp); a directory that does not exist is
+# refused before any planning or simulation.
+ece_cli_expect(draw_unwritable 2 "/nonexistent_dir/x.svg: cannot write" draw ${P}/gripper_pomdp.json -o /nonexistent_dir/x.svg)
+ece_cli_expect(plan_unwritable 2 "plan.json: cannot write: directory /nonexistent_dir does not exist" plan ${P}/gripper_pomdp.json -o /nonexistent_dir/plan.json)
+ece_cli_expect(pile_unwritable 2 "p.svg: cannot write: directory /nonexistent_dir does not exist" pile --hypothesis h1 --trials 1 --plot /nonexistent_dir/p.svg)
+
+# Which budget ended a run is reported beside OMPL's status; no iteration cap unless one is set.
+ece_cli_expect(stopped_by_iterations 3 "stopped by +iteration_limit" plan ${P}/gripper_pomdp.json --max-iterations 3)
+ece_cli_expect(stopped_by_time 3 "stopped by +time_limit" plan ${P}/gripper_maze.json --time-limit 0.01)
+
 # The happy path still works and prints its seed.
 ece_cli_expect(plan_gripper_pomdp 0 "seed +1.*EXACT_SOLUTION" plan ${P}/gripper_pomdp.json --seed 1 --time-limit 30)

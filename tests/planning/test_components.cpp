@@ -38,15 +38,25 @@ TEST_CASE("kd-tree k nearest agree with brute force while points are added") {
   }
 }
 
-TEST_CASE("termination condition: zero time, iteration limit") {
+TEST_CASE("termination condition: zero time, iteration limit, and the reason it stopped") {
+  using ece::planning::StopReason;
   ece::planning::PlannerTerminationCondition zero(0.0);
+  CHECK(zero.reason() == StopReason::None);
   CHECK(zero());
+  CHECK(zero.reason() == StopReason::TimeLimit);
   ece::planning::PlannerTerminationCondition it(100.0, 3);
   CHECK_FALSE(it());
   it.countIteration();
   it.countIteration();
   it.countIteration();
   CHECK(it());
+  CHECK(it.reason() == StopReason::IterationLimit);
+  it.terminate();  // the first reason stands
+  CHECK(it.reason() == StopReason::IterationLimit);
+  ece::planning::PlannerTerminationCondition user;
+  user.terminate();
+  CHECK(user());
+  CHECK(ece::planning::stopReasonName(user.reason()) == "terminated");
   CHECK(ece::planning::statusName(ece::planning::PlannerStatus::EXACT_SOLUTION) ==
         "EXACT_SOLUTION");
 }

@@ -142,5 +142,7 @@ TEST_CASE("ConCERRT honours its time limit with the final verification included"
     const auto status = pl.solve(ptc);
     INFO("status " << ep::statusName(status) << ", " << pl.planningTime() << " s");
     CHECK(pl.planningTime() <= 3.0 + 1.5);
+    // It stopped early to leave time for the final verification: the time limit is the reason.
+    CHECK(ptc.reason() == ep::StopReason::TimeLimit);
   });
 }

@@ -38,6 +38,7 @@ struct SolveOptions {
 
 struct SolveResult {
   planning::PlannerStatus status = planning::PlannerStatus::UNKNOWN;
+  planning::StopReason stop_reason = planning::StopReason::None;  ///< which budget ended it
   std::uint64_t seed = 0;
   double time = 0.0;
   std::int64_t iterations = 0;

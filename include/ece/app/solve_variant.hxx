@@ -54,6 +54,7 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
   SolveResult r;
   r.seed = pp.seed;
   r.status = planner.solve(ptc);
+  r.stop_reason = ptc.reason();
   r.p_pi = planner.probability();
   r.time = planner.planningTime();
   r.iterations = planner.iterations();

@@ -11,8 +11,18 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 
 namespace ece::core {
+
+/// What ended the work. Reported beside the status: OMPL's TIMEOUT says that no solution was
+/// found in the budget, not which budget ran out.
+enum class StopReason { None, TimeLimit, IterationLimit, Terminated };
+
+inline std::string_view stopReasonName(StopReason r) {
+  constexpr std::string_view names[] = {"none", "time_limit", "iteration_limit", "terminated"};
+  return names[static_cast<int>(r)];
+}
 
 class PlannerTerminationCondition {
  public:
@@ -26,12 +36,20 @@ class PlannerTerminationCondition {
   /// True when the time or the iteration budget is spent (or terminate() was called).
   bool operator()() const {
     if (stopped_) return true;
-    if (iterations_ >= max_iterations_) return stopped_ = true;
-    if (!(seconds_ > 0.0) || elapsed() >= seconds_) return stopped_ = true;
+    if (iterations_ >= max_iterations_) return stop(StopReason::IterationLimit);
+    if (!(seconds_ > 0.0) || elapsed() >= seconds_) return stop(StopReason::TimeLimit);
     return false;
   }
   void countIteration() { ++iterations_; }
-  void terminate() { stopped_ = true; }
+  void terminate() { stop(StopReason::Terminated); }
+  /// Stops for `why` unless already stopped (a solver that reserves time for a last step
+  /// reports the time limit it stopped early for).
+  bool stop(StopReason why) const {
+    if (!stopped_) reason_ = why;
+    return stopped_ = true;
+  }
+  /// Why the work stopped; None while it runs, or when it ended by itself (solved).
+  StopReason reason() const { return reason_; }
   std::int64_t iterations() const { return iterations_; }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   double timeLimit() const { return seconds_; }
@@ -42,6 +60,7 @@ class PlannerTerminationCondition {
   std::int64_t max_iterations_;
   std::int64_t iterations_ = 0;
   mutable bool stopped_ = false;
+  mutable StopReason reason_ = StopReason::None;
 };
 
 }  // namespace ece::core

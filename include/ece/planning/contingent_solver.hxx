@@ -45,8 +45,13 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
                    openCount(), forest_.size());
     }
   }
-  return done(graph_.probability() > 0.0 ? PlannerStatus::APPROXIMATE_SOLUTION
-                                         : PlannerStatus::TIMEOUT);
+  // Stopped early to leave time for the final verification: the time limit ended the search,
+  // and says so once the verification (which the stopped condition would cut short) is done.
+  const bool reserved = ptc.reason() == core::StopReason::None && timeUp(ptc);
+  const PlannerStatus s = done(graph_.probability() > 0.0 ? PlannerStatus::APPROXIMATE_SOLUTION
+                                                          : PlannerStatus::TIMEOUT);
+  if (reserved) ptc.stop(core::StopReason::TimeLimit);
+  return s;
 }
 
 /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks), as many

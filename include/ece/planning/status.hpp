@@ -14,6 +14,8 @@ namespace ece::planning {
 
 /// When to stop (core/termination.hpp); planning code spells it as OMPL does.
 using core::PlannerTerminationCondition;
+using core::StopReason;
+using core::stopReasonName;
 
 /// Same order as ompl::base::PlannerStatus::StatusType, so logs can store the number.
 enum class PlannerStatus {

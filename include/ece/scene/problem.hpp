@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "ece/core/defaults.hpp"
@@ -49,7 +50,8 @@ struct PlannerParams {
   double goal_bias = 0.1;            ///< probability of sampling the goal
   double epsilon = 0.0;              ///< ε of Eq. 1: admissible invalid-particle fraction
   double time_limit = 30.0;          ///< seconds
-  std::int64_t max_iterations = 1'000'000;
+  /// None unless set: the time limit bounds a run (a cap of 10⁶ once ended 30 s runs at 10 s).
+  std::int64_t max_iterations = std::numeric_limits<std::int64_t>::max();
   std::uint64_t seed = 1;
   double guarded_max_length = 0.0;      ///< cap of a guarded move in joint units (0: 10/δ steps)
   int branching_limit = 5;              ///< contingent planners: K
