@@ -3,7 +3,8 @@
 // N(q0, σ_init)), reports the success rate and its Wilson 95 % interval.
 // The noise model is the problem file's, replaced by the plan's "execution_model" (written by
 // `ece plan`), replaced by --noise / --sigma-motion / --sigma-init. Exit codes: 0 done, 2 invalid
-// input.
+// input, 130 interrupted (SIGINT/SIGTERM: no further trial starts; the report covers the trials
+// finished, with "interrupted": true).
 #include <iostream>
 #include <memory>
 
@@ -39,6 +40,7 @@ void runExecute(const ExecuteCliOptions& o) {
     eo.trials = o.trials;
     eo.seed = o.seed;
     eo.check_observations = !o.open_loop;
+    eo.interrupt = &ece::core::interruptFlag();
     if (ece::app::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
       if (o.open_loop) throw std::invalid_argument("--open-loop: only for action sequences");
       r = ece::app::executePolicyJson(p, plan, eo);
@@ -66,6 +68,7 @@ void runExecute(const ExecuteCliOptions& o) {
     doc["execution_model"] = model;
     doc["result"] = r.toJson();
     std::cout << doc.dump(2) << "\n";
+    if (r.interrupted) ece::cli::exitIfInterrupted(o.plan);
     return;
   }
   std::cout << "problem       " << p.name << "\nplan          " << o.plan << " (" << planner << ", "
@@ -75,6 +78,10 @@ void runExecute(const ExecuteCliOptions& o) {
             << r.successes << "\nsuccess rate  " << r.rate() << "\nwilson 95%    ["
             << r.interval.low << ", " << r.interval.high << "]"
             << "\noutcomes      " << nlohmann::ordered_json(r.outcomes).dump() << "\n";
+  if (r.interrupted) {
+    std::cout << "interrupted   after " << r.trials << " of " << r.trials_requested << " trials\n";
+    ece::cli::exitIfInterrupted(o.plan);
+  }
 }
 
 const ece::cli::Register reg{

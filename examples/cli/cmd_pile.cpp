@@ -4,6 +4,7 @@
 //
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
+// Ctrl-C (SIGINT/SIGTERM): no new trial starts, the finished ones are reported, exit code 130.
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -48,22 +49,27 @@ void run(const PileArgs& a) {
   }
   const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   int last = -1;
-  const StudyOutput out = runStudy(st, a.trials, a.seed, threads, [&](int done, int total) {
-    const int pct = 100 * done / total;
-    if (pct / 5 != last / 5 || done == total) {
-      std::cerr << "\rece pile " << a.hypothesis << ": " << done << "/" << total << " trials"
-                << std::flush;
-      last = pct;
-    }
-  });
+  const StudyOutput out = runStudy(
+      st, a.trials, a.seed, threads,
+      [&](int done, int total) {
+        const int pct = 100 * done / total;
+        if (pct / 5 != last / 5 || done == total) {
+          std::cerr << "\rece pile " << a.hypothesis << ": " << done << "/" << total << " trials"
+                    << std::flush;
+          last = pct;
+        }
+      },
+      &ece::core::interruptFlag());
   std::cerr << "\n";
   const nlohmann::ordered_json doc = studyReport(st, out);
-  if (!a.plot.empty()) ece::cli::writeOutput(a.plot, ece::viz::studyRatePlot(st, out));
-  if (!a.svg.empty()) ece::cli::writeOutput(a.svg, ece::viz::studyTopViews(st, out));
+  const bool any = !out.results.empty();  // an interrupt before the first trial ended: no plot
+  if (any && !a.plot.empty()) ece::cli::writeOutput(a.plot, ece::viz::studyRatePlot(st, out));
+  if (any && !a.svg.empty()) ece::cli::writeOutput(a.svg, ece::viz::studyTopViews(st, out));
   if (a.json)
     std::cout << doc.dump(2) << "\n";
   else
     printStudySummary(std::cout, st, out, doc);
+  if (out.interrupted) ece::cli::exitIfInterrupted("ece pile " + a.hypothesis);
 }
 
 const ece::cli::Register reg{

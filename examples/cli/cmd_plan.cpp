@@ -3,18 +3,24 @@
 // Plans with one of the named planners (conformant CERRT/CET/CEET, contingent ConCERRT/ConCET/
 // ConCEET, or the uncertainty-unaware "rrt" baseline) and writes the plan or policy as JSON; it
 // records the noise model it is to be executed under (`ece execute`).
-// Exit codes: 0 solved, 3 no exact solution (timeout), 2 invalid input, start or goal.
+// Exit codes: 0 solved, 3 no exact solution (timeout), 2 invalid input, start or goal, 130
+// interrupted (SIGINT/SIGTERM: the search stops at its next check and the outputs are written
+// from what it has, marked "interrupted": true).
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <type_traits>
 
 #include "command.hpp"
 #include "ece/app/execute_problem.hpp"
 #include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
+#include "ece/planning/settings.hpp"
 #include "ece/viz/draw_policy.hpp"
 #include "ece/viz/draw_tree.hpp"
 #include "noise_overrides.hpp"
+#include "problem_report.hpp"
 
 namespace {
 
@@ -55,6 +61,28 @@ void writeSvgs(const PlanOptions& o, const ece::scene::Problem& p,
   });
 }
 
+/// Why the planner refused the start or the goal, in the problem's words: the mean itself (in
+/// collision, outside the limits) or, for a free start mean, a σ_init so wide that rejection
+/// sampling found no admissible particle.
+std::string refusal(const ece::scene::Problem& p, bool start) {
+  return ece::io::visitRobot(p.robot, [&](const auto& robot) -> std::string {
+    using Cfg = typename std::decay_t<decltype(robot)>::Configuration;
+    const Cfg q = start ? Cfg(p.start.mean) : Cfg(p.goal.configuration);
+    const auto rep = ece::cli::describeConfiguration(robot, p.scene, q);
+    if (!rep.valid) return (start ? "/start/mean: " : "/goal/configuration: ") + rep.summary;
+    if (!start) return "/goal/configuration: refused by the planner";
+    std::ostringstream o;
+    o << "/start/sigma_init: no admissible start particle: the mean is " << rep.summary
+      << ", but a particle found no draw of N(mean, sigma_init) within the joint limits and "
+         "out of collision in "
+      << ece::planning::PlannerSettings{}.start_attempts << " attempts (sigma_init";
+    for (int i = 0; i < p.start.sigma_init.size(); ++i)
+      o << (i ? ", " : " [") << p.start.sigma_init[i];
+    o << "]); is sigma_init meant to be this wide?";
+    return o.str();
+  });
+}
+
 void runPlan(const PlanOptions& o, bool seed_given) {
   ece::scene::Problem p;
   try {
@@ -72,6 +100,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   if (o.time_limit >= 0) so.time_limit = o.time_limit;
   if (o.max_iterations >= 0) so.max_iterations = o.max_iterations;
   so.verbose = o.verbose;
+  so.interrupt = &ece::core::interruptFlag();
   so.want_tree = !o.tree.empty() || !o.svg.empty() || !o.plan_svg.empty();
   so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
                                             : ece::belief::UncertaintySpace::Tool;
@@ -82,6 +111,8 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     throw CLI::RuntimeError(e.what(), 2);
   }
   r.plan["execution_model"] = ece::app::executionModelJson(p);
+  const bool interrupted = r.stop_reason == ece::planning::StopReason::Interrupted;
+  if (interrupted) r.plan["interrupted"] = true;
   if (!o.output.empty()) writeJson(o.output, r.plan);
   if (r.plan.contains("policy") && !o.svg.empty()) {  // contingent: the policy graph
     ece::cli::writeOutput(o.svg, ece::viz::drawPolicy(r.plan));
@@ -110,10 +141,12 @@ void runPlan(const PlanOptions& o, bool seed_given) {
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
               << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
   }
+  if (interrupted) ece::cli::exitIfInterrupted(p.file);
   using S = ece::planning::PlannerStatus;
   if (r.status == S::EXACT_SOLUTION) return;
   if (r.status == S::INVALID_START || r.status == S::INVALID_GOAL)
-    throw CLI::RuntimeError(p.file + ": " + status, 2);
+    throw CLI::RuntimeError(
+        p.file + ": " + status + ": " + refusal(p, r.status == S::INVALID_START), 2);
   throw CLI::RuntimeError(p.file + ": no exact solution (" + status + ")", 3);
 }
 

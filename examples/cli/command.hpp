@@ -7,7 +7,9 @@
 //     sub->callback([=] { if (bad) throw CLI::RuntimeError("why", 2); });
 //   }};
 // A subcommand reports failure by throwing CLI::RuntimeError(message, code) (code != 0);
-// main() prints the message to stderr and exits with the code.
+// main() prints the message to stderr and exits with the code. SIGINT/SIGTERM raise
+// core::interruptFlag() (main installs the handlers): a long command passes it to its work,
+// writes what finished marked "interrupted", and calls exitIfInterrupted() (exit code 130).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -17,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ece/core/interrupt.hpp"
 #include "ece/io/atomic_write.hpp"
 #include "ece/io/bounded_read.hpp"
 
@@ -54,6 +57,13 @@ inline void checkOutputPath(const std::string& path) {
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw CLI::RuntimeError(path + ": cannot write: directory " + dir.string() + " does not exist",
                             2);
+}
+
+/// After the partial results are written: an interrupted run ends with exit code 130.
+inline void exitIfInterrupted(const std::string& what) {
+  if (core::interrupted())
+    throw CLI::RuntimeError(what + ": interrupted; the work finished so far was written",
+                            core::kInterruptedExitCode);
 }
 
 struct Register {

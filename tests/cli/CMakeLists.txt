@@ -25,7 +25,10 @@ ece_cli_expect(zero_particles 2 "/planner/particles.*0" check ${B}/zero_particle
 ece_cli_expect(unknown_sensor 2 "/sensor.*sonar" check ${B}/unknown_sensor.json)
 ece_cli_expect(start_in_collision 2 "start_in_collision.json: INVALID_START" plan ${B}/start_in_collision.json)
 ece_cli_expect(start_in_collision_contingent 2 "INVALID_START" plan ${B}/start_in_collision.json --planner concerrt)
-ece_cli_expect(goal_in_collision 2 "INVALID_GOAL" plan ${B}/goal_in_collision.json)
+ece_cli_expect(goal_in_collision 2 "INVALID_GOAL: /goal/configuration: in collision" plan ${B}/goal_in_collision.json)
+ece_cli_expect(start_mean_named 2 "INVALID_START: /start/mean: in collision" plan ${B}/start_in_collision.json)
+# A free start mean with a sigma_init no admissible particle comes from: say which field.
+ece_cli_expect(wide_sigma_init 2 "/start/sigma_init.*30" plan ${B}/wide_sigma_init.json)
 ece_cli_expect(unknown_planner 1[0-9][0-9] "--planner: .*foo" plan ${P}/gripper_pomdp.json --planner foo)
 ece_cli_expect(zero_time_budget 2 "--time-limit: expected a positive number of seconds, got 0" plan ${P}/gripper_pomdp.json --time-limit 0)
 ece_cli_expect(negative_time_budget 1[0-9][0-9] "--time-limit.*-1" plan ${P}/gripper_pomdp.json --time-limit -1)
@@ -56,3 +59,12 @@ ece_cli_expect(stopped_by_time 3 "stopped by +time_limit" plan ${P}/gripper_maze
 
 # The happy path still works and prints its seed.
 ece_cli_expect(plan_gripper_pomdp 0 "seed +1.*EXACT_SOLUTION" plan ${P}/gripper_pomdp.json --seed 1 --time-limit 30)
+
+# Nothing lost on interrupt: SIGINT mid-run exits 130 with the partial result written and
+# marked; the interrupted policy loads and runs with `ece execute` (interrupt.sh).
+foreach(which plan execute pile)
+  add_test(NAME cli:interrupt_${which}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:ece_cli> ${P}
+                   ${CMAKE_CURRENT_BINARY_DIR}/interrupt_${which} ${which})
+  set_tests_properties(cli:interrupt_${which} PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: ${which}")
+endforeach()

@@ -1,5 +1,6 @@
 // Planner building blocks: kd-tree neighbours, termination, the NN score, action choice.
 #include <algorithm>
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <numeric>
 
@@ -59,6 +60,26 @@ TEST_CASE("termination condition: zero time, iteration limit, and the reason it 
   CHECK(ece::planning::stopReasonName(user.reason()) == "terminated");
   CHECK(ece::planning::statusName(ece::planning::PlannerStatus::EXACT_SOLUTION) ==
         "EXACT_SOLUTION");
+}
+
+TEST_CASE("termination condition: a watched flag stops it as interrupted") {
+  using ece::planning::StopReason;
+  std::atomic<bool> flag{false};
+  ece::planning::PlannerTerminationCondition ptc(100.0);
+  ptc.watch(&flag);
+  CHECK_FALSE(ptc());
+  flag = true;
+  CHECK(ptc());
+  CHECK(ptc.reason() == StopReason::Interrupted);
+  CHECK(ece::planning::stopReasonName(ptc.reason()) == "interrupted");
+  flag = false;  // once stopped it stays stopped, for the first reason
+  CHECK(ptc());
+  CHECK(ptc.reason() == StopReason::Interrupted);
+  ece::planning::PlannerTerminationCondition unwatched(100.0);
+  unwatched.watch(&flag);
+  unwatched.watch(nullptr);
+  flag = true;
+  CHECK_FALSE(unwatched());
 }
 
 namespace {

@@ -20,6 +20,7 @@
 // starts from the same draw whatever the plan, so plans are compared on common random numbers.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -109,10 +110,14 @@ struct ExecuteOptions {
   int max_actions = 10000;  ///< per trial, against cyclic policy graphs
   int start_attempts = 1000;
   bool check_observations = true;  ///< false: open loop (plan files only), judged by the goal
+  /// When set and true, no further trial starts: the report covers the trials finished.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct ExecutionReport {
-  int trials = 0;
+  int trials = 0;  ///< trials run (fewer than requested when interrupted)
+  int trials_requested = 0;
+  bool interrupted = false;
   int successes = 0;
   stats::Interval interval;  ///< Wilson 95 %
   std::uint64_t seed = 0;
@@ -126,6 +131,8 @@ struct ExecutionReport {
   nlohmann::ordered_json toJson() const {
     nlohmann::ordered_json j;
     j["trials"] = trials;
+    j["trials_requested"] = trials_requested;
+    j["interrupted"] = interrupted;
     j["successes"] = successes;
     j["success_rate"] = rate();
     j["wilson95"] = {interval.low, interval.high};
@@ -217,13 +224,18 @@ executePolicy(const Ctx& ctx, const S& sensor, const Policy& pol,
     throw std::invalid_argument("--trials: expected a positive number, got " +
                                 std::to_string(o.trials));
   ExecutionReport r;
-  r.trials = o.trials;
+  r.trials_requested = o.trials;
   r.seed = o.seed;
   for (int k = 0; k <= static_cast<int>(TrialResult::TooLong); ++k)
     r.outcomes[trialResultName(static_cast<TrialResult>(k))] = 0;
   int finished = 0;
   double error_sum = 0.0;
   for (int i = 0; i < o.trials; ++i) {
+    if (o.interrupt && o.interrupt->load(std::memory_order_relaxed)) {
+      r.interrupted = true;
+      break;
+    }
+    ++r.trials;
     belief::Rng rng = trialRng(o.seed, i);
     const TrialOutcome t =
         executeTrial(ctx, sensor, pol, task, rng, o.max_actions, o.start_attempts);
@@ -237,7 +249,8 @@ executePolicy(const Ctx& ctx, const S& sensor, const Policy& pol,
       error_sum += t.tool_error;
     }
   }
-  r.interval = stats::wilsonInterval(r.successes, r.trials);
+  // No trial ran (interrupted before the first): nothing is known, the whole unit interval.
+  r.interval = r.trials > 0 ? stats::wilsonInterval(r.successes, r.trials) : stats::Interval{0, 1};
   r.mean_tool_error = finished > 0 ? error_sum / finished : 0.0;
   return r;
 }

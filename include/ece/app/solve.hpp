@@ -11,6 +11,7 @@
 // baseline: CERRT with N = 1, σ_init = σ_motion = 0 and γ = 0 (plain RRT with connect actions).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -33,6 +34,9 @@ struct SolveOptions {
   std::optional<std::int64_t> max_iterations;  ///< default: the problem's
   bool verbose = false;
   bool want_tree = false;
+  /// When set, the solver also stops once it is true (StopReason::Interrupted) and returns what
+  /// it has: core/interrupt.hpp's flag makes Ctrl-C end a run with its partial result.
+  const std::atomic<bool>* interrupt = nullptr;
   belief::UncertaintySpace uncertainty_space = belief::UncertaintySpace::Tool;
 };
 

@@ -51,6 +51,7 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
   planning::PlannerTerminationCondition ptc(
       o.time_limit.value_or(problem.params.time_limit),
       o.max_iterations.value_or(problem.params.max_iterations));
+  ptc.watch(o.interrupt);
   SolveResult r;
   r.seed = pp.seed;
   r.status = planner.solve(ptc);

@@ -6,8 +6,10 @@
 //
 // Checked in the planner loop and, every few dozen steps, inside long simulations, so a time
 // limit holds even when one action takes long (ompl#852). A limit of 0 seconds stops at once.
+// watch(&flag) makes it also stop when an atomic flag is raised (core/interrupt.hpp: Ctrl-C).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <limits>
@@ -17,10 +19,11 @@ namespace ece::core {
 
 /// What ended the work. Reported beside the status: OMPL's TIMEOUT says that no solution was
 /// found in the budget, not which budget ran out.
-enum class StopReason { None, TimeLimit, IterationLimit, Terminated };
+enum class StopReason { None, TimeLimit, IterationLimit, Terminated, Interrupted };
 
 inline std::string_view stopReasonName(StopReason r) {
-  constexpr std::string_view names[] = {"none", "time_limit", "iteration_limit", "terminated"};
+  constexpr std::string_view names[] = {"none", "time_limit", "iteration_limit", "terminated",
+                                        "interrupted"};
   return names[static_cast<int>(r)];
 }
 
@@ -36,11 +39,16 @@ class PlannerTerminationCondition {
   /// True when the time or the iteration budget is spent (or terminate() was called).
   bool operator()() const {
     if (stopped_) return true;
+    if (interrupt_ && interrupt_->load(std::memory_order_relaxed))
+      return stop(StopReason::Interrupted);
     if (iterations_ >= max_iterations_) return stop(StopReason::IterationLimit);
     if (!(seconds_ > 0.0) || elapsed() >= seconds_) return stop(StopReason::TimeLimit);
     return false;
   }
   void countIteration() { ++iterations_; }
+  /// Also stop (reason Interrupted) once `flag` is true; nullptr stops watching. The flag must
+  /// outlive the condition.
+  void watch(const std::atomic<bool>* flag) { interrupt_ = flag; }
   void terminate() { stop(StopReason::Terminated); }
   /// Stops for `why` unless already stopped (a solver that reserves time for a last step
   /// reports the time limit it stopped early for).
@@ -59,6 +67,7 @@ class PlannerTerminationCondition {
   double seconds_;
   std::int64_t max_iterations_;
   std::int64_t iterations_ = 0;
+  const std::atomic<bool>* interrupt_ = nullptr;
   mutable bool stopped_ = false;
   mutable StopReason reason_ = StopReason::None;
 };

@@ -112,14 +112,19 @@ struct StudyOutput {
   std::vector<std::vector<TrialResult>> results;  ///< [condition][trial]
   double wall_seconds = 0.0;
   std::uint64_t seed = 0;  ///< study seed the trial seeds came from
-  int trials = 0;          ///< per condition
+  int trials = 0;          ///< per condition, as asked
   int threads = 0;
+  /// Stopped by the interrupt flag: results holds the trials that finished, a prefix of the
+  /// (condition, trial) order, so later conditions may have fewer trials or be missing.
+  bool interrupted = false;
 };
 
 /// Runs every (condition, trial) job on `threads` std::threads; `progress(done, total)` is called
-/// from worker threads under a mutex. Positions are kept for trial 0 of each condition.
+/// from worker threads under a mutex. Positions are kept for trial 0 of each condition. Once
+/// `*interrupt` is true no job starts; the ones running finish and are kept.
 inline StudyOutput runStudy(const Study& s, int trials, std::uint64_t seed, int threads,
-                            const std::function<void(int, int)>& progress = {}) {
+                            const std::function<void(int, int)>& progress = {},
+                            const std::atomic<bool>* interrupt = nullptr) {
   if (trials < 1) throw std::invalid_argument("runStudy: trials = " + std::to_string(trials));
   if (threads < 1) throw std::invalid_argument("runStudy: threads = " + std::to_string(threads));
   const auto t0 = std::chrono::steady_clock::now();
@@ -137,6 +142,7 @@ inline StudyOutput runStudy(const Study& s, int trials, std::uint64_t seed, int 
   std::exception_ptr error;
   auto worker = [&] {
     for (;;) {
+      if (interrupt && interrupt->load(std::memory_order_relaxed)) return;
       const int job = next++;
       if (job >= total) return;
       const int c = job / trials, t = job % trials;
@@ -161,6 +167,13 @@ inline StudyOutput runStudy(const Study& s, int trials, std::uint64_t seed, int 
   for (int k = 0; k < std::min(threads, total); ++k) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  if (const int started = std::min(next.load(), total); started < total) {
+    // Jobs start in order and every started one finished: keep that prefix.
+    out.interrupted = true;
+    out.results.resize(static_cast<std::size_t>((started + trials - 1) / trials));
+    const int last = static_cast<int>(out.results.size()) - 1;  // the condition cut short
+    if (last >= 0) out.results.back().resize(static_cast<std::size_t>(started - last * trials));
+  }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

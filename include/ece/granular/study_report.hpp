@@ -40,7 +40,7 @@ struct StudyTally {
 
 inline StudyTally tallyStudy(const Study& s, const StudyOutput& out) {
   StudyTally t;
-  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+  for (std::size_t c = 0; c < out.results.size(); ++c) {  // fewer than s's when interrupted
     const Condition& cond = s.conditions[c];
     int k = 0;
     for (const TrialResult& r : out.results[c]) {
@@ -51,16 +51,17 @@ inline StudyTally tallyStudy(const Study& s, const StudyOutput& out) {
     }
     t.labels.push_back(cond.label);
     t.xs.push_back(cond.x);
-    t.rates.push_back(static_cast<double>(k) / out.trials);
+    const int n = static_cast<int>(out.results[c].size());  // < out.trials when interrupted
+    t.rates.push_back(static_cast<double>(k) / n);
     t.successes.push_back(k);
-    t.n.push_back(out.trials);
+    t.n.push_back(n);
   }
   return t;
 }
 
 /// H1's logistic regression of success on N (none for other hypotheses or a single condition).
 inline std::optional<stats::LogisticFit> studyLogistic(const Study& s, const StudyTally& t) {
-  if (s.name != "h1" || s.conditions.size() < 2) return std::nullopt;
+  if (s.name != "h1" || t.xs.size() < 2) return std::nullopt;
   return stats::fitLogistic(t.trial_x, t.trial_y);
 }
 
@@ -125,10 +126,11 @@ inline nlohmann::ordered_json fisherJson(const StudyTally& t) {
   for (int m = 0; m < 2; ++m) {
     const int kp = t.successes[static_cast<std::size_t>(2 * m)],
               ko = t.successes[static_cast<std::size_t>(2 * m + 1)],
-              n = t.n[static_cast<std::size_t>(2 * m)];
+              np = t.n[static_cast<std::size_t>(2 * m)],
+              no = t.n[static_cast<std::size_t>(2 * m + 1)];
     f.push_back({{"mass", m == 0 ? "light" : "heavy"},
-                 {"p_object_better", stats::fisherExactGreater(ko, n - ko, kp, n - kp)},
-                 {"p_pile_better", stats::fisherExactGreater(kp, n - kp, ko, n - ko)}});
+                 {"p_object_better", stats::fisherExactGreater(ko, no - ko, kp, np - kp)},
+                 {"p_pile_better", stats::fisherExactGreater(kp, np - kp, ko, no - ko)}});
   }
   return f;
 }
@@ -139,15 +141,17 @@ inline nlohmann::ordered_json fisherJson(const StudyTally& t) {
 /// and the hypothesis's statistics. `wall_seconds` is the only field that varies between runs.
 inline nlohmann::ordered_json studyReport(const Study& s, const StudyOutput& out) {
   const StudyTally t = tallyStudy(s, out);
-  const bool several = s.conditions.size() >= 2;  // a single condition (--only): no tests
+  const std::size_t kept = out.results.size();  // s.conditions' first `kept` (interrupted: fewer)
+  const bool several = kept >= 2;               // a single condition (--only): no tests
   nlohmann::ordered_json j;
   j["conditions"] = nlohmann::ordered_json::array();
-  for (std::size_t c = 0; c < s.conditions.size(); ++c)
+  for (std::size_t c = 0; c < kept; ++c)
     j["conditions"].push_back(
-        detail::conditionJson(s.conditions[c], out.results[c], t.successes[c], out.trials));
+        detail::conditionJson(s.conditions[c], out.results[c], t.successes[c], t.n[c]));
   j["dt_scale"] = s.base.dt_scale;
-  if (several && s.name == "h2" && s.conditions.size() == 4) j["fisher"] = detail::fisherJson(t);
+  if (several && s.name == "h2" && kept == 4) j["fisher"] = detail::fisherJson(t);
   j["hypothesis"] = s.name;
+  if (out.interrupted) j["interrupted"] = true;  // conditions and trials: those that finished
   j["kappa"] = s.base.kappa;
   if (const auto f = studyLogistic(s, t))
     j["logistic"] = {{"converged", f->converged},
@@ -174,12 +178,13 @@ inline void printStudySummary(std::ostream& os, const Study& s, const StudyOutpu
      << " s\n";
   for (const auto& c : doc["conditions"])
     os << "  " << std::left << std::setw(24) << c["label"].get<std::string>() << std::right
-       << std::setw(4) << c["successes"].get<int>() << "/" << out.trials << "  rate "
+       << std::setw(4) << c["successes"].get<int>() << "/" << c["n"].get<int>() << "  rate "
        << std::setprecision(2) << c["rate"].get<double>() << "  95% ["
        << c["wilson95"][0].get<double>() << ", " << c["wilson95"][1].get<double>() << "]\n";
   for (const char* key :
        {"spearman_rate_vs_N", "logistic", "fisher", "spearman_rate_vs_constraint"})
     if (doc.contains(key)) os << "  " << key << ": " << doc[key].dump() << "\n";
+  if (out.interrupted) os << "  interrupted: the conditions and trials above are those finished\n";
 }
 
 }  // namespace ece::granular

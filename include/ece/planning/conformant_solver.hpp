@@ -48,7 +48,8 @@ class ConformantSolver {
   double probability() const { return goal_vertex_ >= 0 ? 1.0 : 0.0; }
   /// Vertices searched.
   std::size_t searchSize() const { return tree_.size(); }
-  /// The expansion policy of the last solve (its diagnostics, e.g. CEET's sphere frontier).
+  /// The expansion policy of the last solve (its diagnostics, e.g. CEET's sphere frontier);
+  /// only after a solve whose start and goal were valid (it is built once they are checked).
   const ExpandType& expansion() const { return *expand_; }
   PartitionType& partition() { return partition_; }
 

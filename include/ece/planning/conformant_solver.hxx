@@ -11,8 +11,9 @@ template <class T, ExpandPolicy<T> E, ConformantPartition<T> P>
 PlannerStatus ConformantSolver<T, E, P>::solve(PlannerTerminationCondition& ptc) {
   tree_.clear();
   goal_vertex_ = -1;
-  expand_.emplace(space_.context(), space_.problem(), space_.settings());
   if (const auto bad = space_.begin(ptc)) return space_.finish(*bad);
+  // After begin(): the context polls ptc, so CET's and CEET's wavefront obey the time limit.
+  expand_.emplace(space_.context(), space_.problem(), space_.settings());
   auto b0 = space_.sampleInitialBelief(space_.settings().particles);
   if (!b0) return space_.finish(PlannerStatus::INVALID_START);
   Vertex<T> root;  // V ← b_0 (Alg. 1 line 1)

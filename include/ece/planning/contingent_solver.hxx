@@ -56,11 +56,14 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
 
 /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks), as many
 /// as the time left affords; with fewer than the in-loop M the last in-loop estimate, which
-/// covers all of π (every UPDATE ends with one), stands.
+/// covers all of π (every UPDATE ends with one), stands. An interrupted run keeps that estimate
+/// too: whoever pressed Ctrl-C wants the result now.
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
 PlannerStatus ContingentSolver<T, E, P>::done(PlannerStatus s) {
   int m = settings_.final_verification_particles;
-  if (const auto* ptc = space_.termination(); ptc && verify_seconds_per_draw_ > 0.0) {
+  const auto* ptc = space_.termination();
+  if (ptc && ptc->reason() == core::StopReason::Interrupted) m = 0;
+  if (ptc && verify_seconds_per_draw_ > 0.0) {
     const double left = ptc->timeLimit() - ptc->elapsed();
     const double affordable = left / (1.25 * verify_seconds_per_draw_);
     if (affordable < m) m = affordable >= settings_.verification_particles ? int(affordable) : 0;
@@ -79,14 +82,18 @@ double ContingentSolver<T, E, P>::reestimate() {
   return graph_.probability();
 }
 
-/// The search stops early enough for the final verification to end within the time limit; its
-/// cost is extrapolated from the last in-loop verification (draws × seconds per draw, +25 %).
+/// The search stops early enough for the final verification to end within the time limit, and
+/// for one more in-loop verification (an UPDATE may start one just before the deadline, and a
+/// verification does not stop half-way); the cost is extrapolated from the last in-loop
+/// verification (draws × seconds per draw, +25 %).
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
 bool ContingentSolver<T, E, P>::timeUp(const PlannerTerminationCondition& ptc) const {
   if (ptc()) return true;
   if (settings_.final_verification_particles <= 0 || settings_.verification_particles <= 0)
     return false;
-  const double reserve = 1.25 * verify_seconds_per_draw_ * settings_.final_verification_particles;
+  const double reserve =
+      1.25 * verify_seconds_per_draw_ *
+      (settings_.final_verification_particles + settings_.verification_particles);
   return ptc.elapsed() + reserve >= ptc.timeLimit();
 }
 

@@ -58,7 +58,8 @@ class CeetExpand {
   CeetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
              const PlannerSettings& settings)
       : random_(ctx, problem, settings),
-        guidance_(Guidance::build(ctx.robot(), ctx.scene(), problem)),
+        guidance_(Guidance::build(ctx.robot(), ctx.scene(), problem,
+                                  [&ctx] { return ctx.shouldStop(); })),
         settings_(settings),
         goal_(problem.goal) {
     std::vector<double> radii;

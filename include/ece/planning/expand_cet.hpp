@@ -42,7 +42,8 @@ class CetExpand {
   CetExpand(const typename T::Context& ctx, const PlanningProblem<Configuration>& problem,
             const PlannerSettings& settings)
       : random_(ctx, problem, settings),
-        guidance_(Guidance::build(ctx.robot(), ctx.scene(), problem)),
+        guidance_(Guidance::build(ctx.robot(), ctx.scene(), problem,
+                                  [&ctx] { return ctx.shouldStop(); })),
         robot_(&ctx.robot()),
         goal_(problem.goal),
         goal_bias_(settings.goal_bias) {}

@@ -17,6 +17,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "ece/belief/random.hpp"
@@ -62,14 +63,17 @@ typename R::Configuration steerTool(const R& robot, typename R::Configuration q,
 /// S and the tool points of one problem.
 class Guidance {
  public:
+  /// `terminate` is polled every wavefront iteration: the planner's time limit covers this
+  /// preprocessing too (a stopped wavefront leaves S empty, as a failed one does).
   template <robot::Robot R, class Cfg>
   static Guidance build(const R& robot, const scene::Scene& scene,
-                        const PlanningProblem<Cfg>& problem) {
+                        const PlanningProblem<Cfg>& problem, std::function<bool()> terminate = {}) {
     Guidance g;
     g.start_ = robot.toolPose(problem.start).translation();
     g.goal_ = robot.toolPose(problem.goal).translation();
-    const auto wp = workspace::wavefrontParamsFor(robot, scene, g.start_, g.goal_,
-                                                  problem.goal_tolerance, problem.seed);
+    auto wp = workspace::wavefrontParamsFor(robot, scene, g.start_, g.goal_, problem.goal_tolerance,
+                                            problem.seed);
+    wp.terminate = std::move(terminate);
     g.planar_ = wp.planar;
     g.wavefront_ = workspace::computeWavefront(scene, g.start_, g.goal_, wp);
     if (g.wavefront_.status == workspace::WavefrontStatus::Solved) {

@@ -70,7 +70,7 @@ inline void drawPileTopView(Canvas& c, const granular::TrialResult& r, granular:
 /// Trial 0 of every condition before and after the push, one row per condition.
 inline std::string studyTopViews(const granular::Study& s, const granular::StudyOutput& out) {
   std::vector<Canvas> panels;
-  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+  for (std::size_t c = 0; c < out.results.size(); ++c) {  // interrupted: those that ran
     const granular::TrialResult& r = out.results[c][0];
     const granular::Layout layout = s.conditions[c].config.layout;
     const double radius = s.conditions[c].config.radius;
