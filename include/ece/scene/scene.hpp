@@ -10,8 +10,10 @@
 // thread-safe, scratch space is caller-owned.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ece/core/config.hpp"
@@ -52,6 +54,9 @@ class Scene {
  public:
   Scene() = default;
   Scene(std::string name, std::vector<Obstacle> obstacles, std::vector<Surface> surfaces);
+  /// `base` with `surfaces` in place of its own, keeping its broad phase (surfaces derived
+  /// from the scene's own queries need no second build: scene::withAutoSurfaces).
+  Scene(Scene&& base, std::vector<Surface> surfaces);
 
   const std::string& name() const { return name_; }
   std::span<const Obstacle> obstacles() const { return obstacles_; }
@@ -65,6 +70,25 @@ class Scene {
   /// Distance from point p to the nearest obstacle other than `skip` (negative inside one):
   /// the minimum over all obstacles, exactly, in O(log n) for a scene of small obstacles.
   double clearance(const geometry::Vec3& p, int skip = -1) const;
+
+  /// True when p is inside (signed distance < 0) an obstacle other than `skip`: exactly
+  /// clearance(p, skip) < 0, but only the obstacles whose boxes hold p are evaluated.
+  bool insideOther(const geometry::Vec3& p, int skip = -1) const;
+
+  /// True when the ray p + t·dir (dir a unit vector) runs through the inside of a box obstacle
+  /// other than `skip` for a length of at least `chord`, somewhere within 0 <= t <= t_max; the
+  /// box is shrunk by 1e-7 so that every point of that stretch is inside it despite rounding.
+  /// A sufficient test only (other shapes never count): "auto" surfaces use it to skip a
+  /// sphere trace whose outcome it proves.
+  bool rayCrossesBox(const geometry::Vec3& p, const geometry::Vec3& dir, double chord, double t_max,
+                     int skip) const;
+
+  /// True when every obstacle other than `skip` is at least r from the segment p + t·dir,
+  /// 0 <= t <= t_max (dir a unit vector): boxes tested in their frame, other bounded shapes by
+  /// their boxes, half-spaces at both ends (their distance is linear along it); any other
+  /// unbounded shape makes it false. Sufficient only, like rayCrossesBox.
+  bool segmentClear(const geometry::Vec3& p, const geometry::Vec3& dir, double t_max, double r,
+                    int skip) const;
 
   /// Index of the surface of `obstacle` whose plane best matches the contact (normal within
   /// tolerance and point on the plane), or -1.
@@ -86,6 +110,8 @@ class Scene {
   std::vector<Node> nodes_;
   std::vector<int> order_;
   std::vector<int> unbounded_;  ///< half-spaces and other unbounded obstacles, always tested
+
+  void indexSurfaces();
 };
 
 /// Collide every robot body (placed at `poses`) with the scene and append the contacts.
@@ -99,6 +125,24 @@ bool selfCollides(std::span<const robot::Body> bodies, std::span<const geometry:
                   const robot::SelfCollisionPairs& pairs);
 
 namespace detail {
+/// Clips [t0, t1] to the parameters where p + t·d lies in the slabs lo..hi; false when empty.
+/// A zero direction component keeps the interval when p is within that slab.
+inline bool clipRay(const double* p, const double* d, const double* lo, const double* hi,
+                    double& t0, double& t1) {
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0) {
+      if (!(p[i] >= lo[i] && p[i] <= hi[i])) return false;
+      continue;
+    }
+    double a = (lo[i] - p[i]) / d[i], b = (hi[i] - p[i]) / d[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (!(t0 <= t1)) return false;
+  }
+  return true;
+}
+
 /// Exact signed distance from a point to a placed shape (negative inside); surfaces use it too.
 ECE_INLINE double pointSignedDistance(const geometry::Shape& shape, const geometry::Pose& X,
                                       const geometry::Vec3& p);

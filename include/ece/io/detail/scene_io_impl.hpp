@@ -87,7 +87,8 @@ inline scene::Scene parseScene(const Node& root, const std::string& default_name
   std::vector<scene::Surface> surfaces;
   const auto sn = root.optional("surfaces");
   if (!sn || (sn->value->is_string() && sn->string() == "auto")) {
-    surfaces = scene::autoSurfaces(obstacles, planar);
+    // One broad phase serves the surface queries and the scene.
+    return scene::withAutoSurfaces(scene::Scene(name, std::move(obstacles), {}), planar);
   } else if (sn->value->is_array()) {
     for (std::size_t i = 0; i < sn->size(); ++i) {
       const Node f = sn->at(i);

@@ -67,15 +67,7 @@ ECE_INLINE Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
       unbounded_.push_back(i);
     }
   }
-  surfaces_of_.assign(n, {});
-  for (int s = 0; s < static_cast<int>(surfaces_.size()); ++s) {
-    const int o = surfaces_[s].obstacle;
-    if (o < 0 || o >= n)
-      throw std::invalid_argument("Scene '" + name_ + "': surface '" + surfaces_[s].name +
-                                  "' names obstacle index " + std::to_string(o) + " of " +
-                                  std::to_string(n));
-    surfaces_of_[o].push_back(s);
-  }
+  indexSurfaces();
   if (bounded.empty()) return;
 
   // Static BVH, built top-down: split at the median centroid along the widest centroid axis,
@@ -111,6 +103,24 @@ ECE_INLINE Scene::Scene(std::string name, std::vector<Obstacle> obstacles,
     return id;
   };
   build(build, 0, static_cast<int>(order_.size()));
+}
+
+ECE_INLINE Scene::Scene(Scene&& base, std::vector<Surface> surfaces) : Scene(std::move(base)) {
+  surfaces_ = std::move(surfaces);
+  indexSurfaces();
+}
+
+ECE_INLINE void Scene::indexSurfaces() {
+  const int n = static_cast<int>(obstacles_.size());
+  surfaces_of_.assign(n, {});
+  for (int s = 0; s < static_cast<int>(surfaces_.size()); ++s) {
+    const int o = surfaces_[s].obstacle;
+    if (o < 0 || o >= n)
+      throw std::invalid_argument("Scene '" + name_ + "': surface '" + surfaces_[s].name +
+                                  "' names obstacle index " + std::to_string(o) + " of " +
+                                  std::to_string(n));
+    surfaces_of_[o].push_back(s);
+  }
 }
 
 ECE_INLINE void Scene::candidates(const geometry::Aabb& box, double margin,
@@ -172,6 +182,122 @@ ECE_INLINE double Scene::clearance(const geometry::Vec3& p, int skip) const {
     }
   }
   return best;
+}
+
+// A point with a negative signed distance lies in the obstacle's box up to the box's rounding
+// (~1e-15 of the coordinates); 1e-6 of slack is far more than that, so the obstacles left out
+// are exactly those whose signed distance cannot be negative, and the answer is clearance's.
+ECE_INLINE bool Scene::insideOther(const geometry::Vec3& p, int skip) const {
+  constexpr double kSlack = 1e-6;
+  for (int i : unbounded_)
+    if (i != skip && detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p) < 0)
+      return true;
+  if (nodes_.empty()) return false;
+  const geometry::Aabb point{p, p};
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!node.box.overlaps(point, kSlack)) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k) {
+      const int i = order_[k];
+      if (i != skip && boxes_[i].overlaps(point, kSlack) &&
+          detail::pointSignedDistance(obstacles_[i].shape, obstacles_[i].pose, p) < 0)
+        return true;
+    }
+  }
+  return false;
+}
+
+// Node boxes only prune (a missed candidate makes the test say false, which is allowed); the
+// box test itself is in the box's frame against the box shrunk by 1e-7, far beyond the
+// ~1e-13 rounding of the transform at scene coordinates, so its stretch is really inside.
+ECE_INLINE bool Scene::rayCrossesBox(const geometry::Vec3& p, const geometry::Vec3& dir,
+                                     double chord, double t_max, int skip) const {
+  constexpr double kShrink = 1e-7;
+  if (nodes_.empty() || !(t_max >= chord)) return false;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    double t0 = 0.0, t1 = t_max;
+    if (!detail::clipRay(p.data(), dir.data(), node.box.min.data(), node.box.max.data(), t0, t1))
+      continue;
+    if (node.left >= 0) {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k) {
+      const int i = order_[k];
+      const auto* box = std::get_if<geometry::Box>(&obstacles_[i].shape);
+      if (i == skip || !box) continue;
+      const geometry::Vec3 h = box->half_extents.array() - kShrink;
+      if ((h.array() <= 0).any()) continue;
+      const geometry::Pose& X = obstacles_[i].pose;
+      const geometry::Vec3 l = X.linear().transpose() * (p - X.translation());
+      const geometry::Vec3 ld = X.linear().transpose() * dir;
+      const geometry::Vec3 lo = -h;
+      double a = 0.0, b = t_max;
+      if (detail::clipRay(l.data(), ld.data(), lo.data(), h.data(), a, b) && b - a >= chord)
+        return true;
+    }
+  }
+  return false;
+}
+
+// Missing every box grown by r + 1e-9 puts the segment at least r from it: a point outside a
+// grown slab is farther than r from the box, and 1e-9 covers the clipping's rounding.
+ECE_INLINE bool Scene::segmentClear(const geometry::Vec3& p, const geometry::Vec3& dir,
+                                    double t_max, double r, int skip) const {
+  const double grow = r + 1e-9;
+  const geometry::Vec3 q = p + t_max * dir;
+  for (int i : unbounded_) {
+    if (i == skip) continue;
+    const Obstacle& o = obstacles_[i];
+    if (!std::holds_alternative<geometry::HalfSpace>(o.shape) ||
+        !(detail::pointSignedDistance(o.shape, o.pose, p) >= grow) ||
+        !(detail::pointSignedDistance(o.shape, o.pose, q) >= grow))
+      return false;
+  }
+  if (nodes_.empty()) return true;
+  auto crosses = [&](const geometry::Aabb& b) {
+    const geometry::Vec3 lo = b.min.array() - grow, hi = b.max.array() + grow;
+    double t0 = 0.0, t1 = t_max;
+    return detail::clipRay(p.data(), dir.data(), lo.data(), hi.data(), t0, t1);
+  };
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!crosses(node.box)) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+      continue;
+    }
+    for (int k = node.first; k < node.first + node.count; ++k) {
+      const int i = order_[k];
+      if (i == skip || !crosses(boxes_[i])) continue;
+      const auto* box = std::get_if<geometry::Box>(&obstacles_[i].shape);
+      if (!box) return false;  // near its box: no exact test for this shape here
+      const geometry::Pose& X = obstacles_[i].pose;
+      const geometry::Vec3 l = X.linear().transpose() * (p - X.translation());
+      const geometry::Vec3 ld = X.linear().transpose() * dir;
+      const geometry::Vec3 hi = box->half_extents.array() + grow, lo = -hi;
+      double t0 = 0.0, t1 = t_max;
+      if (detail::clipRay(l.data(), ld.data(), lo.data(), hi.data(), t0, t1)) return false;
+    }
+  }
+  return true;
 }
 
 ECE_INLINE int Scene::surfaceOf(int obstacle, const geometry::Contact& c) const {
