@@ -33,6 +33,16 @@ ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/
 ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
 ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected check" fly)
 
+# Values of the right type that cannot be meant (io/detail/value_bounds.hpp, problem_bounds.hpp;
+# docs/problem-format.md "Plausible values"): refused at load with the field and the bound,
+# instead of a search that runs to its budget.
+ece_cli_expect(tiny_step 2 "tiny_step.json: /planner/step: expected a step >= 5e-05 m.*got 1e-300" check ${B}/tiny_step.json)
+ece_cli_expect(huge_step 2 "huge_step.json: /planner/step: expected a step <= the smallest joint range 5 m.*got 1e\\+300" check ${B}/huge_step.json)
+ece_cli_expect(many_particles 2 "many_particles.json: /planner/particles: expected at most 10000.*got 1000000" check ${B}/many_particles.json)
+ece_cli_expect(huge_sigma_init 2 "huge_sigma_init.json: /start/sigma_init/1: expected σ_init <= the joint range 5 m.*got 1000000" check ${B}/huge_sigma_init.json)
+ece_cli_expect(huge_tolerance 2 "huge_tolerance.json: /goal/tolerance: expected a tolerance < [0-9.]+ m.*got 500" check ${B}/huge_tolerance.json)
+ece_cli_expect(huge_box 2 "huge_box.json: /scene/obstacles/0/size/0: expected at most 1000 m.*got 1e\\+300" plan ${B}/huge_box.json --time-limit 5)
+
 # The bounded reader (ece/io/bounded_read.hpp): 100 000 nested arrays once overflowed the
 # parser's stack (SIGSEGV), and a scene naming an endless device was read until memory ran out.
 string(REPEAT "[" 100000 open)

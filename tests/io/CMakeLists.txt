@@ -1,1 +1,1 @@
-ece_add_test(io test_problem_io.cpp test_bounded_read.cpp test_atomic_write.cpp)
+ece_add_test(io test_problem_io.cpp test_bounded_read.cpp test_atomic_write.cpp test_value_bounds.cpp)

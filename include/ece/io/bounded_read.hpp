@@ -29,6 +29,11 @@ struct ReadLimits {
 /// The whole content of a regular file of at most `limits.max_bytes`. Throws LoadError.
 ECE_INLINE std::string readFileBounded(const std::string& path, const ReadLimits& limits);
 
+/// Throws LoadError (naming `file` and the limit) when `bytes` exceeds `limits.max_bytes`: the
+/// size cap of a file, applied to text that did not come from one (an in-memory scene).
+ECE_INLINE void checkTextSize(const std::string& file, std::uint64_t bytes,
+                              const ReadLimits& limits);
+
 /// Throws LoadError (naming `file`, the line and the limit) when the JSON text nests arrays and
 /// objects deeper than `max_depth`. Brackets inside strings, escapes included, do not count.
 ECE_INLINE void checkJsonDepth(const std::string& file, std::string_view text, int max_depth);

@@ -7,9 +7,16 @@
 //   // bad input throws ece::io::LoadError, e.g.
 //   //   gripper_maze.json: /start/mean: expected 2 numbers, got 3
 //
+// In memory (tests, fuzzing, a service that holds its files): the scene a problem names is
+// looked up by its resolved path instead of read from the disk, with the same checks:
+//   ece::io::SceneFiles scenes{{"mem/scene.json", scene_text}};
+//   auto q = ece::io::parseProblemText(problem_text, "mem/problem.json", scenes);
+//
 // A start or goal in collision is not a load error (the planner and `ece check` report it).
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
 
 #include "ece/core/config.hpp"
@@ -31,6 +38,16 @@ ECE_INLINE scene::Problem loadProblem(const std::string& path, const ReadLimits&
 /// path.
 ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
                                            const ReadLimits& limits = {});
+
+/// Scene texts by path: the key is the scene path a problem names resolved against the
+/// problem file and made lexically normal (the path a "scene file not found" error shows).
+using SceneFiles = std::map<std::string, std::string, std::less<>>;
+
+/// parseProblemText with a scene file taken from `scenes` instead of the disk: parsed with
+/// `limits` (the size cap applies to its text) and the same messages as loadScene; a path that
+/// is not a key is "scene file not found", as on the disk. An inline scene needs no entry.
+ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
+                                           const SceneFiles& scenes, const ReadLimits& limits = {});
 
 }  // namespace ece::io
 

@@ -11,6 +11,15 @@
 
 namespace ece::io {
 
+ECE_INLINE void checkTextSize(const std::string& file, std::uint64_t bytes,
+                              const ReadLimits& limits) {
+  if (bytes > limits.max_bytes)
+    throw LoadError(file, "",
+                    "file of " + std::to_string(bytes) + " bytes exceeds the limit of " +
+                        std::to_string(limits.max_bytes) +
+                        " bytes (raise it with --max-file-size)");
+}
+
 ECE_INLINE std::string readFileBounded(const std::string& path, const ReadLimits& limits) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -22,13 +31,7 @@ ECE_INLINE std::string readFileBounded(const std::string& path, const ReadLimits
                                          : "is not a regular file (a device, FIFO or socket is "
                                            "never read: it could be endless)");
   const std::uintmax_t size = fs::file_size(path, ec);
-  const auto tooLarge = [&](std::uintmax_t n) {
-    return LoadError(path, "",
-                     "file of " + std::to_string(n) + " bytes exceeds the limit of " +
-                         std::to_string(limits.max_bytes) +
-                         " bytes (raise it with --max-file-size)");
-  };
-  if (!ec && size > limits.max_bytes) throw tooLarge(size);
+  if (!ec) checkTextSize(path, size, limits);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path, "", "cannot open file for reading");
   // Read at most one byte past the cap: a file that grows while it is read is still bounded.
@@ -42,7 +45,7 @@ ECE_INLINE std::string readFileBounded(const std::string& path, const ReadLimits
     want -= got;
   }
   if (in.bad()) throw LoadError(path, "", "cannot read file");
-  if (text.size() > limits.max_bytes) throw tooLarge(text.size());
+  checkTextSize(path, text.size(), limits);
   return text;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ece/io/detail/json_reader.hpp"
+#include "ece/io/detail/problem_bounds.hpp"
 #include "ece/io/detail/scene_io_impl.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/scene_io.hpp"
@@ -57,8 +58,30 @@ inline void parsePlanner(const Node& n, scene::PlannerParams& p) {
   if (auto v = n.optional("min_branch_probability")) p.min_branch_probability = v->inRange(0, 1);
 }
 
+/// The problem's "scene": a path resolved against the problem file, read from the disk or, with
+/// `scenes`, looked up there; or an inline scene object.
+inline scene::Scene parseSceneField(const Node& sc, const std::string& file,
+                                    const std::string& name, const ReadLimits& limits,
+                                    const SceneFiles* scenes) {
+  if (sc.value->is_object()) return parseScene(sc, name);
+  if (!sc.value->is_string()) sc.failValue("expected a scene file path or an inline scene object");
+  const std::filesystem::path rel = sc.string();
+  const std::string path =
+      (rel.is_absolute() ? rel : std::filesystem::path(file).parent_path() / rel)
+          .lexically_normal()
+          .string();
+  const auto notFound = [&] { sc.failValue("scene file not found (resolved to " + path + ")"); };
+  if (scenes) {
+    const auto it = scenes->find(path);
+    if (it == scenes->end()) notFound();
+    return parseSceneText(it->second, path, limits);
+  }
+  if (!std::filesystem::exists(path)) notFound();
+  return loadScene(path, limits);
+}
+
 inline scene::Problem parseProblem(const Node& root, const std::string& file,
-                                   const ReadLimits& limits) {
+                                   const ReadLimits& limits, const SceneFiles* scenes) {
   root.requireObject();
   root.allowOnly(
       {"name", "robot", "scene", "start", "goal", "sigma_motion", "sensor", "noise", "planner"});
@@ -86,20 +109,7 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
                                             json(lim->child("lower").at(i).number()).dump());
   }
 
-  const Node sc = root.child("scene");
-  if (sc.value->is_string()) {
-    const std::filesystem::path rel = sc.string();
-    const std::filesystem::path path =
-        (rel.is_absolute() ? rel : std::filesystem::path(file).parent_path() / rel)
-            .lexically_normal();
-    if (!std::filesystem::exists(path))
-      sc.failValue("scene file not found (resolved to " + path.string() + ")");
-    p.scene = loadScene(path.string(), limits);
-  } else if (sc.value->is_object()) {
-    p.scene = parseScene(sc, p.name);
-  } else {
-    sc.failValue("expected a scene file path or an inline scene object");
-  }
+  p.scene = parseSceneField(root.child("scene"), file, p.name, limits, scenes);
 
   const Node start = root.child("start");
   start.allowOnly({"mean", "sigma_init", "unit"});
@@ -135,6 +145,7 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
       s->failValue("unknown noise model (expected \"paper\" or \"gain_error\")");
   }
   if (auto pl = root.optional("planner")) parsePlanner(*pl, p.params);
+  checkProblemValues(root, p);
   return p;
 }
 
@@ -144,15 +155,24 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
 /// within `limits`. Throws LoadError naming the file, the JSON pointer and the value.
 ECE_INLINE scene::Problem loadProblem(const std::string& path, const ReadLimits& limits) {
   const detail::Doc doc = detail::readDocument(path, limits);
-  return detail::parseProblem(detail::Node{&doc.file, &doc.root, ""}, path, limits);
+  return detail::parseProblem(detail::Node{&doc.file, &doc.root, ""}, path, limits, nullptr);
 }
 
 /// Parses a problem from JSON text; `file` names it in messages and anchors a relative scene
 /// path.
 ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
                                            const ReadLimits& limits) {
+  checkTextSize(file, text.size(), limits);
   const detail::json root = detail::parseDocument(file, text, limits);
-  return detail::parseProblem(detail::Node{&file, &root, ""}, file, limits);
+  return detail::parseProblem(detail::Node{&file, &root, ""}, file, limits, nullptr);
+}
+
+/// parseProblemText with the scene file taken from `scenes` instead of the disk.
+ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,
+                                           const SceneFiles& scenes, const ReadLimits& limits) {
+  checkTextSize(file, text.size(), limits);
+  const detail::json root = detail::parseDocument(file, text, limits);
+  return detail::parseProblem(detail::Node{&file, &root, ""}, file, limits, &scenes);
 }
 
 }  // namespace ece::io

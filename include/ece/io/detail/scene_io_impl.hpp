@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ece/io/detail/json_reader.hpp"
+#include "ece/io/detail/value_bounds.hpp"
 #include "ece/io/scene_io.hpp"
 #include "ece/scene/scene.hpp"
 #include "ece/scene/surfaces.hpp"
@@ -33,9 +34,10 @@ inline scene::Obstacle parseObstacle(const Node& n) {
   const Node type_node = n.child("type");
   const std::string type = type_node.string();
   geometry::Vec3 centre = geometry::Vec3::Zero(), rpy = geometry::Vec3::Zero();
-  if (auto c = n.optional("center"))
+  if (auto c = n.optional("center")) {
     centre = c->vector(3);
-  else if (type != "halfspace")
+    for (int i = 0; i < 3; ++i) worldLength(c->at(i), centre[i]);
+  } else if (type != "halfspace")
     n.child("center");  // required except for half-spaces
   if (auto r = n.optional("rpy")) rpy = r->vector(3);
   o.pose = geometry::Pose::Identity();
@@ -45,23 +47,29 @@ inline scene::Obstacle parseObstacle(const Node& n) {
     n.allowOnly({"name", "type", "center", "rpy", "size"});
     const Node size = n.child("size");
     const Eigen::VectorXd s = size.vector(3);
-    for (int i = 0; i < 3; ++i)
+    for (int i = 0; i < 3; ++i) {
       if (!(s[i] > 0)) size.at(i).failValue("expected a box size > 0");
+      sizeLength(size.at(i), s[i]);
+    }
     o.shape = geometry::Box{0.5 * geometry::Vec3(s[0], s[1], s[2])};
   } else if (type == "sphere") {
     n.allowOnly({"name", "type", "center", "rpy", "radius"});
-    o.shape = geometry::Sphere{n.child("radius").positive()};
+    const Node r = n.child("radius");
+    o.shape = geometry::Sphere{sizeLength(r, r.positive())};
   } else if (type == "capsule") {
     n.allowOnly({"name", "type", "center", "rpy", "radius", "length"});
+    const Node r = n.child("radius"), len = n.child("length");
     o.shape =
-        geometry::Capsule{n.child("radius").positive(), 0.5 * n.child("length").nonNegative()};
+        geometry::Capsule{sizeLength(r, r.positive()), 0.5 * worldLength(len, len.nonNegative())};
   } else if (type == "halfspace") {
     n.allowOnly({"name", "type", "center", "rpy", "normal", "offset"});
     const Node nn = n.child("normal");
     const Eigen::VectorXd v = nn.vector(3);
     if (!(v.norm() > 1e-12)) nn.failValue("expected a non-zero normal");
-    const double offset = n.optional("offset") ? n.child("offset").number() : 0.0;
-    o.shape = geometry::HalfSpace{geometry::Vec3(v / v.norm()), offset / v.norm()};
+    // The plane's distance from the frame origin is offset / |normal|.
+    const auto off = n.optional("offset");
+    const double offset = off ? worldLength(*off, off->number() / v.norm()) : 0.0;
+    o.shape = geometry::HalfSpace{geometry::Vec3(v / v.norm()), offset};
   } else {
     type_node.failValue(
         "unknown obstacle type (expected \"box\", \"sphere\", \"capsule\" or "
@@ -128,6 +136,15 @@ ECE_INLINE scene::Scene loadScene(const std::string& path, const ReadLimits& lim
   const detail::Doc doc = detail::readDocument(path, limits);
   return detail::parseScene(detail::Node{&doc.file, &doc.root, ""},
                             std::filesystem::path(path).stem().string());
+}
+
+/// Parses a scene from JSON text with the checks and limits of loadScene.
+ECE_INLINE scene::Scene parseSceneText(const std::string& text, const std::string& file,
+                                       const ReadLimits& limits) {
+  checkTextSize(file, text.size(), limits);
+  const detail::json root = detail::parseDocument(file, text, limits);
+  return detail::parseScene(detail::Node{&file, &root, ""},
+                            std::filesystem::path(file).stem().string());
 }
 
 }  // namespace ece::io
