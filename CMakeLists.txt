@@ -6,6 +6,7 @@ option(ECE_BUILD_TESTS "Build the unit tests" ON)
 option(ECE_BUILD_EXAMPLES "Build the ece command-line tool and examples" ON)
 option(ECE_BUILD_BENCH "Build the benchmark programs" ON)
 option(ECE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(ECE_FUZZ "Build the libFuzzer targets of the loaders (clang only; tests/fuzz, docs/fuzzing.md)" OFF)
 option(ECE_WITH_PEERS "Look for the optional peers (FCL, OMPL, Bullet) for benches and cross-checks" ON)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -71,6 +72,9 @@ if(ECE_BUILD_TESTS)
 endif()
 if(ECE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ECE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---------------------------------------------------------------------------
