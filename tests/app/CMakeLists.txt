@@ -1,1 +1,2 @@
 ece_add_test(app_problem_settings test_problem_settings.cpp)
+ece_add_test(app_plan_from_json test_plan_from_json.cpp)

@@ -54,6 +54,7 @@ LinearPlan<R, sensing::AnySensor> linearPlanFromJson(const R& robot, const scene
                                                      bool check_observations = true) {
   using Plan = LinearPlan<R, sensing::AnySensor>;
   std::vector<typename Plan::Step> steps;
+  if (!plan.is_object()) throw std::invalid_argument("plan: expected a JSON object");
   const Json& js = plan.value("steps", Json::array());
   if (!js.is_array()) throw std::invalid_argument("plan/steps: expected an array");
   for (std::size_t i = 0; i < js.size(); ++i) {
@@ -115,7 +116,9 @@ planning::PolicyGraph<T> policyGraphFromJson(const typename T::Sensor& sensor, c
   for (int i = 0; i < n; ++i) {
     const std::string wi = w + "/nodes/" + std::to_string(i);
     const Json& nj = nodes[static_cast<std::size_t>(i)];
-    const std::string kind = nj.value("kind", std::string());
+    if (!nj.is_object()) throw std::invalid_argument(wi + ": expected an object");
+    const std::string kind =
+        nj.contains("kind") && nj["kind"].is_string() ? nj["kind"].get<std::string>() : "";
     auto& node = g.node(i);
     if (kind == "goal")
       node.kind = planning::PolicyNodeKind::Goal;
@@ -132,21 +135,22 @@ planning::PolicyGraph<T> policyGraphFromJson(const typename T::Sensor& sensor, c
     node.action =
         planning::actionFromJson<typename T::Robot>(nj.value("action", Json()), wi + "/action");
     const Json& outs = nj.value("outcomes", Json::array());
+    if (!outs.is_array()) throw std::invalid_argument(wi + "/outcomes: expected an array");
     for (std::size_t k = 0; k < outs.size(); ++k) {
       const std::string wk = wi + "/outcomes/" + std::to_string(k);
-      const int t = outs[k].value("target", -1);
+      const int t = planning::intFieldOr(outs[k], "target", -1, wk);
       if (t < 0 || t >= n)
         throw std::invalid_argument(wk + "/target: " + std::to_string(t) + " is not a node");
       planning::PolicyOutcome<T> o;
       o.observation = planning::observationFromJson(sensor, outs[k].value("observation", Json()),
                                                     wk + "/observation");
-      o.probability = outs[k].value("probability", 0.0);
-      o.share = outs[k].value("share", o.probability);
+      o.probability = planning::numberFieldOr(outs[k], "probability", 0.0, wk);
+      o.share = planning::numberFieldOr(outs[k], "share", o.probability, wk);
       o.target = t;
       g.addOutcome(i, o);
     }
   }
-  const int root = pj.value("root", -1);
+  const int root = planning::intFieldOr(pj, "root", -1, w);
   if (root < 0 || root >= n)
     throw std::invalid_argument(w + "/root: " + std::to_string(root) + " is not a node");
   g.setRoot(root);

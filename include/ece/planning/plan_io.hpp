@@ -10,6 +10,8 @@
 // Doubles are written with round-trip precision, so the same seed gives the same bytes.
 #pragma once
 
+#include <climits>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -62,6 +64,34 @@ Json actionJson(const policy::Action<R>& u) {
   return j;
 }
 
+/// An optional integer field of a JSON object as an int (`fallback` when absent). A non-object,
+/// a non-integer or a value outside int throws std::invalid_argument naming `where`/key: a
+/// json::type_error (or a double cast to int) would name neither.
+inline int intFieldOr(const Json& obj, const char* key, int fallback, const std::string& where) {
+  if (!obj.is_object()) throw std::invalid_argument(where + ": expected an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) return fallback;
+  const bool fits =
+      it->is_number_integer() &&
+      (it->is_number_unsigned() ? it->template get<std::uint64_t>() <= std::uint64_t{INT_MAX}
+                                : it->template get<std::int64_t>() >= INT_MIN &&
+                                      it->template get<std::int64_t>() <= INT_MAX);
+  if (!fits)
+    throw std::invalid_argument(where + "/" + key + ": expected an integer, got " + it->dump());
+  return it->template get<int>();
+}
+
+/// An optional number field of a JSON object (`fallback` when absent); throws like intFieldOr.
+inline double numberFieldOr(const Json& obj, const char* key, double fallback,
+                            const std::string& where) {
+  if (!obj.is_object()) throw std::invalid_argument(where + ": expected an object");
+  const auto it = obj.find(key);
+  if (it == obj.end()) return fallback;
+  if (!it->is_number())
+    throw std::invalid_argument(where + "/" + key + ": expected a number, got " + it->dump());
+  return it->template get<double>();
+}
+
 template <robot::Robot R>
 policy::Action<R> actionFromJson(const Json& j, const std::string& where = "step") {
   using Cfg = typename R::Configuration;
@@ -76,9 +106,9 @@ policy::Action<R> actionFromJson(const Json& j, const std::string& where = "step
   if (u.isSlide()) {
     if (!j.contains("slide")) throw std::invalid_argument(where + "/slide: missing");
     const Json& s = j["slide"];
-    u.slide_body = s.value("body", -1);
-    u.slide_obstacle = s.value("obstacle", -1);
-    u.slide_surface = s.value("surface", -1);
+    u.slide_body = intFieldOr(s, "body", -1, where + "/slide");
+    u.slide_obstacle = intFieldOr(s, "obstacle", -1, where + "/slide");
+    u.slide_surface = intFieldOr(s, "surface", -1, where + "/slide");
     u.plane_normal = vectorFromJson<geometry::Vec3>(s.value("plane_normal", Json()),
                                                     where + "/slide/plane_normal");
     u.plane_point = vectorFromJson<geometry::Vec3>(s.value("plane_point", Json()),
