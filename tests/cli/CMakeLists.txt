@@ -27,8 +27,9 @@ ece_cli_expect(start_in_collision 2 "start_in_collision.json: INVALID_START" pla
 ece_cli_expect(start_in_collision_contingent 2 "INVALID_START" plan ${B}/start_in_collision.json --planner concerrt)
 ece_cli_expect(goal_in_collision 2 "INVALID_GOAL: /goal/configuration: in collision" plan ${B}/goal_in_collision.json)
 ece_cli_expect(start_mean_named 2 "INVALID_START: /start/mean: in collision" plan ${B}/start_in_collision.json)
-# A free start mean with a sigma_init no admissible particle comes from: say which field.
-ece_cli_expect(wide_sigma_init 2 "/start/sigma_init.*30" plan ${B}/wide_sigma_init.json)
+# A free start mean with a sigma_init no admissible particle comes from (here set past the
+# file's bounds by the command line): say which field and that the mean itself is free.
+ece_cli_expect(wide_sigma_init 2 "/start/sigma_init: no admissible start particle: the mean is free.*30" plan ${P}/gripper_pomdp.json --sigma-init 30)
 ece_cli_expect(unknown_planner 1[0-9][0-9] "--planner: .*foo" plan ${P}/gripper_pomdp.json --planner foo)
 ece_cli_expect(zero_time_budget 2 "--time-limit: expected a positive number of seconds, got 0" plan ${P}/gripper_pomdp.json --time-limit 0)
 ece_cli_expect(negative_time_budget 1[0-9][0-9] "--time-limit.*-1" plan ${P}/gripper_pomdp.json --time-limit -1)
