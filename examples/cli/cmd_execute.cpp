@@ -40,7 +40,7 @@ void runExecute(const ExecuteCliOptions& o) {
     eo.trials = o.trials;
     eo.seed = o.seed;
     eo.check_observations = !o.open_loop;
-    eo.interrupt = &ece::core::interruptFlag();
+    eo.interrupt = ece::cli::watchInterrupts();
     if (ece::app::isPolicyPlan(plan)) {  // ConCERRT: a graph keyed by observations
       if (o.open_loop) throw std::invalid_argument("--open-loop: only for action sequences");
       r = ece::app::executePolicyJson(p, plan, eo);

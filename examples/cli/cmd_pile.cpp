@@ -59,7 +59,7 @@ void run(const PileArgs& a) {
           last = pct;
         }
       },
-      &ece::core::interruptFlag());
+      ece::cli::watchInterrupts());
   std::cerr << "\n";
   const nlohmann::ordered_json doc = studyReport(st, out);
   const bool any = !out.results.empty();  // an interrupt before the first trial ended: no plot

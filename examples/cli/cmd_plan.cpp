@@ -100,7 +100,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   if (o.time_limit >= 0) so.time_limit = o.time_limit;
   if (o.max_iterations >= 0) so.max_iterations = o.max_iterations;
   so.verbose = o.verbose;
-  so.interrupt = &ece::core::interruptFlag();
+  so.interrupt = ece::cli::watchInterrupts();
   so.want_tree = !o.tree.empty() || !o.svg.empty() || !o.plan_svg.empty();
   so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
                                             : ece::belief::UncertaintySpace::Tool;

@@ -7,9 +7,10 @@
 //     sub->callback([=] { if (bad) throw CLI::RuntimeError("why", 2); });
 //   }};
 // A subcommand reports failure by throwing CLI::RuntimeError(message, code) (code != 0);
-// main() prints the message to stderr and exits with the code. SIGINT/SIGTERM raise
-// core::interruptFlag() (main installs the handlers): a long command passes it to its work,
-// writes what finished marked "interrupted", and calls exitIfInterrupted() (exit code 130).
+// main() prints the message to stderr and exits with the code. A long command takes
+// watchInterrupts() before its work starts (SIGINT/SIGTERM then raise core::interruptFlag()),
+// passes the flag to the work, writes what finished marked "interrupted", and calls
+// exitIfInterrupted() (exit code 130). Short commands keep the default: Ctrl-C ends them.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -57,6 +58,14 @@ inline void checkOutputPath(const std::string& path) {
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw CLI::RuntimeError(path + ": cannot write: directory " + dir.string() + " does not exist",
                             2);
+}
+
+/// From here on the first SIGINT/SIGTERM stops the work at its next check (a second one kills):
+/// the flag to pass to the work. Only commands that poll it call this, so Ctrl-C still ends
+/// `ece check` or `ece draw` at once.
+inline const std::atomic<bool>* watchInterrupts() {
+  core::installInterruptHandlers();
+  return &core::interruptFlag();
 }
 
 /// After the partial results are written: an interrupted run ends with exit code 130.

@@ -29,7 +29,6 @@ int main(int argc, char** argv) {
     std::cerr << "ece: error: unknown command \"" << argv[1] << "\" (expected " << known << ")\n";
     return 2;
   }
-  ece::core::installInterruptHandlers();  // Ctrl-C ends long work with its partial result
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

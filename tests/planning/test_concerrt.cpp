@@ -146,3 +146,28 @@ TEST_CASE("ConCERRT honours its time limit with the final verification included"
     CHECK(ptc.reason() == ep::StopReason::TimeLimit);
   });
 }
+
+// A verification that cannot finish by the deadline is cut there (per simulated draw), and π
+// then claims no mass that fresh draws did not show: outcomes added since the last complete
+// verification count 0, not their N-shares. 2·10^5 in-loop draws take far longer than 3 s here.
+TEST_CASE("ConCERRT cuts a verification at the deadline and claims only verified mass") {
+  auto p = gripper();
+  ece::io::visitRobot(p.robot, [&](const auto& robot) {
+    const auto pl_owner = ea::makePlanner<ep::ConCerrtVariant>(robot, p, 1);
+    auto& pl = *pl_owner;
+    pl.contingentSettings().verification_particles = 200000;
+    ep::PlannerTerminationCondition ptc(3.0);
+    pl.solve(ptc);
+    INFO(pl.planningTime() << " s");
+    CHECK(pl.planningTime() <= 3.0 + 0.5);  // the draws' sampling is the only uncut part
+    const auto& g = pl.policy();
+    int connected = 0;
+    for (int i = 0; i < g.size(); ++i) {
+      if (g.node(i).kind != ep::PolicyNodeKind::Connected) continue;
+      ++connected;
+      for (const auto& o : g.node(i).outcomes) CHECK(o.probability == 0.0);
+    }
+    REQUIRE(connected > 0);  // a path reached the goal, so a verification started
+    CHECK(pl.probability() == 0.0);
+  });
+}

@@ -61,6 +61,13 @@ class PlannerTerminationCondition {
   std::int64_t iterations() const { return iterations_; }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   double timeLimit() const { return seconds_; }
+  /// The wall-clock limit has passed or the watched flag is raised. Unlike operator() it
+  /// ignores the iteration cap and an earlier stop: work that must end by the deadline but may
+  /// still run after the search stopped (a final verification) polls this.
+  bool outOfTime() const {
+    return (interrupt_ && interrupt_->load(std::memory_order_relaxed)) || !(seconds_ > 0.0) ||
+           elapsed() >= seconds_;
+  }
 
  private:
   Clock::time_point start_;

@@ -56,8 +56,10 @@ class BeliefSpace {
   /// (Eq. 1), and for a conformant extension once two particles observe differently.
   bool simulate(const Belief& b, const Action& u, Belief& out, bool extension, bool conformant);
   /// Every particle of b runs u to its own end, none stops early (verification draws; no
-  /// events are recorded and min_steps is the caller's).
-  void simulateAll(const Belief& b, const Action& u, Belief& out);
+  /// events are recorded and min_steps is the caller's). With a `deadline`, false as soon as
+  /// it is out of time (checked per particle; `out` is then partial).
+  bool simulateAll(const Belief& b, const Action& u, Belief& out,
+                   const PlannerTerminationCondition* deadline = nullptr);
   /// GOAL_CONNECT's motion (Alg. 1 lines 11–16): a noisy connect from b's mean toward q_goal;
   /// true when every particle's tool ends within ε_goal of the goal's (u, out: the attempt).
   bool goalConnect(const Belief& b, Action& u, Belief& out);

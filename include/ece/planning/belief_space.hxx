@@ -97,9 +97,12 @@ bool BeliefSpace<T>::simulate(const Belief& b, const Action& u, Belief& out, boo
 }
 
 template <class T>
-void BeliefSpace<T>::simulateAll(const Belief& b, const Action& u, Belief& out) {
-  policy::simulateBelief(
-      ctx_, b, u, rng_, [](int, const auto&) { return true; }, out, nullptr);
+bool BeliefSpace<T>::simulateAll(const Belief& b, const Action& u, Belief& out,
+                                 const PlannerTerminationCondition* deadline) {
+  bool cut = false;
+  auto keep_going = [&](int, const auto&) { return !(cut = deadline && deadline->outOfTime()); };
+  policy::simulateBelief(ctx_, b, u, rng_, keep_going, out, nullptr);
+  return !cut;
 }
 
 template <class T>

@@ -135,7 +135,8 @@ class ContingentSolver {
   void linkConnect(int id, int branching, Connection& c, const Forbidden& forbidden);
   // UPDATE and verification (contingent_verify.hxx).
   void update(Entry& e, int end, int first, std::vector<std::optional<Connection>>& conn);
-  void verify(int fresh, int m);
+  bool verify(int fresh, int m);
+  void keepVerified();
   std::vector<int> topologicalOrder() const;
   void reseed(int id, Particles ps);
 
@@ -147,7 +148,8 @@ class ContingentSolver {
   PolicyGraph<T> graph_;
   std::vector<Cell<T>> cells_;
   int next_group_ = 0;
-  double verify_seconds_per_draw_ = 0.0;  ///< measured by the last verify (timeUp's reserve)
+  double verify_seconds_per_draw_ = 0.0;       ///< measured by the last verify (timeUp's reserve)
+  std::vector<std::vector<double>> verified_;  ///< outcome probabilities the last verify set
   PartitionSettings partition_settings_{};
 };
 

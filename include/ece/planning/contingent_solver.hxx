@@ -14,6 +14,7 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
   connected_.clear();
   next_group_ = 0;
   verify_seconds_per_draw_ = 0.0;
+  verified_.clear();
   partition_settings_ = partition_.settings;
   graph_.clear(space_.sensor());
   if (const auto bad = space_.begin(ptc)) return space_.finish(*bad);

@@ -82,17 +82,22 @@ std::vector<int> ContingentSolver<T, E, P>::topologicalOrder() const {
 /// selecting outcome i (into a goal node only draws within ε_goal). Unlike the N-shares (kept in
 /// `share`), free of the selection of passing extensions and of reuse (Inside) by other arrival
 /// distributions. Open nodes created by this UPDATE (id ≥ fresh) are re-seeded with their draws.
+/// The deadline is checked per simulated draw: past it (or on Ctrl-C) the verification stops,
+/// false, and π keeps only what an earlier verification measured (keepVerified).
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
-void ContingentSolver<T, E, P>::verify(int fresh, int m) {
+bool ContingentSolver<T, E, P>::verify(int fresh, int m) {
   const int root = graph_.root();
-  if (root < 0 || m <= 0) return;
+  if (root < 0 || m <= 0) return true;
+  const PlannerTerminationCondition* deadline = space_.termination();
+  if (deadline && deadline->outOfTime()) return keepVerified(), false;
   const auto started = std::chrono::steady_clock::now();
   auto b0 = space_.sampleInitialBelief(m);
-  if (!b0) return;
+  if (!b0) return true;
   const std::vector<int> order = topologicalOrder();
   std::vector<Particles> arrivals(static_cast<std::size_t>(graph_.size()));
   arrivals[static_cast<std::size_t>(root)] = std::move(b0->particles);
-  space_.suspendTermination();  // bounded work; a half-verified π would be meaningless
+  space_.suspendTermination();  // the policies run to their end; only the deadline cuts
+  bool cut = false;
   auto& sim = space_.context().settings();
   const int min_steps = sim.min_steps;
   sim.min_steps = 0;  // executions, not extensions: no edge is too short
@@ -103,7 +108,10 @@ void ContingentSolver<T, E, P>::verify(int fresh, int m) {
     if (n.kind != PolicyNodeKind::Connected || in_ps.empty()) continue;
     Belief in, out;
     in.particles = std::move(in_ps);
-    space_.simulateAll(in, n.action, out);
+    if (!space_.simulateAll(in, n.action, out, deadline)) {
+      cut = true;
+      break;
+    }
     std::vector<int> count(n.outcomes.size(), 0);
     for (auto& p : out.particles) {
       if (!p.valid) continue;
@@ -123,8 +131,28 @@ void ContingentSolver<T, E, P>::verify(int fresh, int m) {
   }
   sim.min_steps = min_steps;
   space_.resumeTermination();
+  if (cut) return keepVerified(), false;
   verify_seconds_per_draw_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / m;
+  verified_.assign(static_cast<std::size_t>(graph_.size()), {});
+  for (int u = 0; u < graph_.size(); ++u)
+    for (const auto& o : std::as_const(graph_).node(u).outcomes)
+      verified_[static_cast<std::size_t>(u)].push_back(o.probability);
+  return true;
+}
+
+/// After a cut verification: every outcome back to what the last complete one measured, and 0
+/// for outcomes added since (their N-shares are no verified estimate), so P(π) is never
+/// more than fresh draws showed.
+template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
+void ContingentSolver<T, E, P>::keepVerified() {
+  for (int u = 0; u < graph_.size(); ++u) {
+    auto& outs = graph_.node(u).outcomes;
+    const auto* before =
+        static_cast<std::size_t>(u) < verified_.size() ? &verified_[std::size_t(u)] : nullptr;
+    for (std::size_t k = 0; k < outs.size(); ++k)
+      outs[k].probability = before && k < before->size() ? (*before)[k] : 0.0;
+  }
 }
 
 /// An open node's belief (and its tree's root, not yet expanded) from real draws, N of them.
