@@ -37,6 +37,15 @@ ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/
 ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
 ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected check" fly)
 
+# Campaigns (docs/campaigns.md): a bad spec names the field; a SIGKILLed campaign resumes to the
+# results of an uninterrupted one (campaign_kill.sh).
+ece_cli_expect(campaign_unknown_planner 2 "campaign_bad_planner.json: /planners/1: unknown planner \"rrtstar\"" campaign list ${B}/campaign_bad_planner.json)
+ece_cli_expect(campaign_bad_shard 2 "--shard: expected K/N with 0 <= K < N.*4/4" campaign run ${B}/campaign_bad_planner.json -o x --shard 4/4)
+add_test(NAME cli:campaign_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill.sh $<TARGET_FILE:ece_cli> ${P}
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_kill)
+set_tests_properties(cli:campaign_kill PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_kill")
+
 # Values of the right type that cannot be meant (io/detail/value_bounds.hpp, problem_bounds.hpp;
 # docs/problem-format.md "Plausible values"): refused at load with the field and the bound,
 # instead of a search that runs to its budget.
