@@ -54,17 +54,21 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
 endforeach()
 
 add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp app/campaign_spec.cpp
-                           app/campaign_run.cpp ${_ece_app_generated})
+                           app/campaign_run.cpp app/campaign_report.cpp app/campaign_ompl_log.cpp
+                           ${_ece_app_generated})
 add_library(ece::app ALIAS ece_app)
 target_link_libraries(ece_app PUBLIC ece_core PRIVATE $<BUILD_INTERFACE:ece_warnings>)
 # Campaign results record the build they came from: the commit at configure time ("-dirty" when
-# the tree had changes then; re-run cmake after committing for an exact id).
+# the tree had changes then; re-run cmake after committing for an exact id). A generated header,
+# not a compile definition: configure_file rewrites it only when the id changes, and only
+# campaign_run.cpp includes it (a definition would sit in the target's flags, and every unit of
+# ece_app would rebuild at each commit).
 execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" describe --always --dirty --abbrev=12
                 OUTPUT_VARIABLE ECE_BUILD_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
                 ERROR_QUIET RESULT_VARIABLE _ece_git)
 if(NOT _ece_git EQUAL 0 OR ECE_BUILD_COMMIT STREQUAL "")
   set(ECE_BUILD_COMMIT "unknown")
 endif()
-set_source_files_properties(app/campaign_run.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "ECE_BUILD_COMMIT=\"${ECE_BUILD_COMMIT}\"")
+configure_file(app/build_info.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/app/ece_build_info.hpp" @ONLY)
+target_include_directories(ece_app PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/app>)
 set_target_properties(ece_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)

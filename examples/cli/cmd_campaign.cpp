@@ -2,6 +2,7 @@
 //
 //   ece campaign list SPEC                       # the expanded runs: index, key, seed
 //   ece campaign run SPEC -o DIR [--shard K/N] [--jobs J]
+//   ece campaign report DIR... -o OUT            # summary.md, report.json, OMPL logs
 //
 // `run` appends one JSON line per finished run to DIR/results-K-of-N.jsonl and skips runs any
 // results file of DIR already holds, so re-running resumes. Progress (runs done, failures, ETA)
@@ -12,15 +13,18 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "ece/app/campaign.hpp"
+#include "ece/app/campaign_report.hpp"
 
 namespace {
 
 struct CampaignArgs {
   std::string spec, out, shard = "0/1";
   int jobs = 1;
+  std::vector<std::string> dirs;
 };
 
 ece::app::Shard parseShard(const std::string& text) {
@@ -61,6 +65,14 @@ void run(const CampaignArgs& a) {
   if (s.interrupted) ece::cli::exitIfInterrupted("ece campaign run " + a.spec);
 }
 
+void report(const CampaignArgs& a) {
+  const auto merged = ece::app::mergeResults(a.dirs);
+  const auto files = ece::app::writeReport(merged, a.out);
+  std::cout << "campaign   " << merged.spec.name << "\nruns       " << merged.lines.size() << " of "
+            << merged.expected << " recorded\n";
+  for (const auto& f : files) std::cout << "wrote      " << f << "\n";
+}
+
 template <class F>
 void guarded(F&& f, const CampaignArgs& a) {
   try {
@@ -86,6 +98,10 @@ const ece::cli::Register reg{
       rn->add_option("--shard", a->shard, "K/N: every N-th run from run K (0 <= K < N)");
       rn->add_option("--jobs", a->jobs, "runs at once")->check(CLI::Range(1, 256));
       rn->callback([a] { guarded(run, *a); });
+      auto* rp = sub->add_subcommand("report", "Merge shards: tables, report.json, OMPL logs");
+      rp->add_option("dirs", a->dirs, "results directories (shards of one spec)")->required();
+      rp->add_option("-o,--out", a->out, "report directory")->required();
+      rp->callback([a] { guarded(report, *a); });
     }};
 
 }  // namespace

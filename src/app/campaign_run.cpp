@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -19,10 +20,7 @@
 #include "ece/io/atomic_write.hpp"
 #include "ece/io/json_file.hpp"
 #include "ece/io/problem_io.hpp"
-
-#ifndef ECE_BUILD_COMMIT
-#define ECE_BUILD_COMMIT "unknown"
-#endif
+#include "ece_build_info.hpp"  // generated: ECE_BUILD_COMMIT
 
 namespace ece::app {
 
@@ -37,6 +35,15 @@ namespace {
 std::string hostName() {
   char buf[256] = {};
   if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::string utcNow() {  // "2026-12-18 03:20:12": OMPL logs' "Starting at" takes this form
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
   return buf;
 }
 
@@ -105,6 +112,7 @@ Json runCampaignRun(const CampaignSpec& spec, const CampaignRun& run,
   }
   line["interrupted"] = cut;  // not recorded by runCampaign: it runs again on resume
   line["wall"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  line["finished"] = utcNow();
   line["commit"] = buildCommit();
   line["host"] = hostName();
   return line;

@@ -39,7 +39,7 @@ fs::path freshDir(const std::string& name) {
 }
 
 // Every result line of a directory by key, without what may differ between runs of one build
-// (wall and planner times, the host).
+// (wall and planner times, the host, when it finished).
 std::map<std::string, ea::Json> results(const fs::path& dir) {
   std::map<std::string, ea::Json> out;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -47,7 +47,7 @@ std::map<std::string, ea::Json> results(const fs::path& dir) {
     std::ifstream in(e.path());
     for (std::string line; std::getline(in, line);) {
       auto j = ea::Json::parse(line);
-      for (const char* k : {"wall", "time", "host"}) j.erase(k);
+      for (const char* k : {"wall", "time", "host", "finished"}) j.erase(k);
       out[j["key"].get<std::string>()] = j;
     }
   }

@@ -45,6 +45,10 @@ add_test(NAME cli:campaign_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill.sh $<TARGET_FILE:ece_cli> ${P}
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_kill)
 set_tests_properties(cli:campaign_kill PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_kill")
+add_test(NAME cli:campaign_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_report.sh $<TARGET_FILE:ece_cli> ${P}
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_report)
+set_tests_properties(cli:campaign_report PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_report")
 
 # Values of the right type that cannot be meant (io/detail/value_bounds.hpp, problem_bounds.hpp;
 # docs/problem-format.md "Plausible values"): refused at load with the field and the bound,

@@ -24,7 +24,9 @@ before=$(wc -l <killed/results-0-of-1.jsonl)
 [ "$before" -lt 8 ] || fail "the campaign ended before the kill ($before runs)"
 "$ece" campaign run spec.json -o killed >resume.out 2>&1 || fail "resume failed: $(cat resume.out)"
 grep -Eq "skipped +$before " resume.out || fail "resume did not skip the $before finished runs"
-strip() { sed -E 's/"time":[^,]*,//; s/"wall":[^,]*,//; s/,"host":"[^"]*"//' "$1" | sort; }
+strip() {
+  sed -E 's/"time":[^,]*,//; s/"wall":[^,]*,//; s/"finished":"[^"]*",//; s/,"host":"[^"]*"//' "$1" | sort
+}
 diff <(strip whole/results-0-of-1.jsonl) <(strip killed/results-0-of-1.jsonl) ||
   fail "resumed results differ from the uninterrupted run's"
 echo "killed after $before of 8 runs; resumed:"; cat resume.out

@@ -3,6 +3,7 @@
 
 #include <ece/stats/fisher.hpp>
 #include <ece/stats/logistic.hpp>
+#include <ece/stats/mean_interval.hpp>
 #include <ece/stats/spearman.hpp>
 #include <ece/stats/wilson.hpp>
 
@@ -64,4 +65,23 @@ TEST_CASE("Wilson interval matches Newcombe (1998)", "[stats]") {
   CHECK(c.low == 0.0);
   CHECK(c.high == Approx(0.2775).margin(1e-4));
   CHECK_THROWS_AS(ece::stats::wilsonInterval(3, 2), std::invalid_argument);
+}
+
+// Student's t quantiles from the standard table (and the expansion past 30 against the table's
+// 40 and 120 rows), and a mean interval computed by hand: {1, 2, 3, 4}, mean 2.5, s = 1.291,
+// half width t(3) · s / 2 = 3.182 · 0.6455 = 2.054.
+TEST_CASE("Student-t mean interval matches the t table") {
+  using ece::stats::studentT975;
+  CHECK(studentT975(1) == Approx(12.706));
+  CHECK(studentT975(3) == Approx(3.182));
+  CHECK(studentT975(30) == Approx(2.042));
+  CHECK(studentT975(40) == Approx(2.021).margin(1e-3));
+  CHECK(studentT975(120) == Approx(1.980).margin(1e-3));
+  const auto m = ece::stats::meanInterval({1.0, 2.0, 3.0, 4.0});
+  CHECK(m.n == 4);
+  CHECK(m.mean == Approx(2.5));
+  CHECK(m.high - m.mean == Approx(2.054).margin(1e-3));
+  CHECK(m.mean - m.low == Approx(m.high - m.mean));
+  const auto one = ece::stats::meanInterval({7.0});
+  CHECK((one.low == 7.0 && one.high == 7.0));
 }

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# `ece campaign report` merges the shards of one spec (refusing a run recorded twice and another
+# spec's directory) into summary.md, report.json and OMPL benchmark logs; when OMPL's
+# ompl_benchmark_statistics is installed, the logs load into its database with every run.
+# Usage: campaign_report.sh ECE PROBLEMS WORKDIR
+set -u
+ece=$1 problems=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+cat >spec.json <<JSON
+{"campaign": "report_test", "seed": 5, "problems": ["$problems/gripper_pomdp.json"],
+ "planners": ["cerrt", "rrt"], "replicates": 2, "budget": {"max_iterations": 400},
+ "grid": [{"pointer": "/sigma_motion", "values": [[0.1, 0.1], [0.2, 0.2]]}], "trials": 20}
+JSON
+for k in 0 1; do
+  "$ece" campaign run spec.json -o "shard$k" --shard "$k/2" >/dev/null 2>&1 || fail "shard $k failed"
+done
+"$ece" campaign report shard0 shard1 -o report >report.out 2>&1 || fail "report failed: $(cat report.out)"
+grep -q "runs       8 of 8 recorded" report.out || fail "not 8 of 8 runs: $(cat report.out)"
+grep -q "^| cerrt | 2 | " report/summary.md || fail "no cerrt row in summary.md"
+[ "$(ls report/*.log | wc -l)" -eq 2 ] || fail "expected one OMPL log per grid cell (2)"
+grep -q "^sigma_motion STRING = \[0.1,0.1\]$" report/gripper_pomdp-0.log || fail "no grid property"
+cp -r shard0 again
+"$ece" campaign report shard0 again -o x >dup.out 2>&1 && fail "a run recorded twice was accepted"
+grep -q "is recorded twice" dup.out || fail "no duplicate message: $(cat dup.out)"
+sed 's/"seed": 5/"seed": 6/' spec.json >other.json
+"$ece" campaign run other.json -o other --shard 0/4 >/dev/null 2>&1 || fail "other spec failed"
+"$ece" campaign report shard0 other -o x >mixed.out 2>&1 && fail "mixed specs were accepted"
+grep -q "results of another spec" mixed.out || fail "no mixed-spec message: $(cat mixed.out)"
+if command -v ompl_benchmark_statistics >/dev/null && command -v python3 >/dev/null; then
+  ompl_benchmark_statistics report/*.log -d arena.db >stats.out 2>&1 || fail "OMPL could not read the logs: $(tail -3 stats.out)"
+  runs=$(python3 -c "import sqlite3; print(sqlite3.connect('arena.db').execute('select count(*) from runs').fetchone()[0])")
+  [ "$runs" -eq 8 ] || fail "the OMPL database holds $runs runs, expected 8"
+  echo "OMPL database: $runs runs"
+else
+  echo "ompl_benchmark_statistics not installed: the database check was skipped"
+fi
+cat report.out
+echo "PASS: campaign_report"
