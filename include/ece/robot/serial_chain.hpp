@@ -1,4 +1,5 @@
-// ece/robot/serial_chain.hpp — a revolute serial manipulator from standard DH parameters.
+// ece/robot/serial_chain.hpp — a serial manipulator from standard DH parameters (revolute) or
+// from URDF-style joints (revolute or prismatic about an axis, robot/axis_joint.hpp).
 //
 // Usage:
 //   ece::robot::SerialChain<7>::Description d;
@@ -10,7 +11,9 @@
 //   auto J = arm.jacobian(q, arm.toolLink(), arm.toolPose(q).translation());
 //
 // Joint i (1-based) maps frame i-1 to frame i by Rz(θ_i + offset_i) · Tz(d_i) · Tx(a_i) ·
-// Rx(α_i) (standard DH, Craig's "distal" convention as in RL and libbarrett). Link k carries
+// Rx(α_i) (standard DH, Craig's "distal" convention as in RL and libbarrett). With `joints`
+// set instead, joint i maps frame i-1 to frame i by Motion_i(q_i) · post_i, and frame 0 is
+// `base` (which then holds the fixed transforms up to the first joint's origin). Link k carries
 // every body whose `link` is k; the tool frame is a fixed offset in the last link frame.
 // linkPoses / bodyPoses / jacobian do not allocate: the planners call them per particle and
 // per simulation step, millions of times.
@@ -20,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -29,6 +33,7 @@
 #include <vector>
 
 #include "ece/geometry/shapes.hpp"
+#include "ece/robot/axis_joint.hpp"
 #include "ece/robot/robot.hpp"
 
 namespace ece::robot {
@@ -79,6 +84,9 @@ class SerialChain {
   struct Description {
     std::string name;
     std::array<DhParameters, Dof> dh{};
+    /// URDF-style joints; when set, `dh` is not used (a chain is one kind or the other, so the
+    /// DH loop stays the one the built-in robots' golden plans were recorded with).
+    std::optional<std::array<AxisJoint, Dof>> joints;
     geometry::Pose base = geometry::Pose::Identity();  ///< frame 0 in the world
     geometry::Pose tool = geometry::Pose::Identity();  ///< TCP in the last link frame
     Configuration lower = Configuration::Constant(-std::numbers::pi);
@@ -96,6 +104,10 @@ class SerialChain {
         throw std::invalid_argument(who + "limits of joint " + std::to_string(i + 1) + " [" +
                                     std::to_string(lo) + ", " + std::to_string(hi) +
                                     "] are not a finite interval");
+      if (d_.joints) {
+        validateJoint(who, i);
+        continue;
+      }
       const auto& p = d_.dh[static_cast<std::size_t>(i)];
       if (!std::isfinite(p.d) || !std::isfinite(p.a) || !std::isfinite(p.alpha) ||
           !std::isfinite(p.theta_offset))
@@ -127,6 +139,10 @@ class SerialChain {
   std::span<const Body> bodies() const { return d_.bodies; }
   const SelfCollisionPairs& selfCollisionPairs() const { return d_.self_collision_pairs; }
   const std::array<DhParameters, Dof>& dh() const { return d_.dh; }
+  /// True when joint i (0-based) translates (its limits and steps are metres, not radians).
+  bool prismatic(int i) const {
+    return d_.joints && (*d_.joints)[static_cast<std::size_t>(i)].type == JointType::Prismatic;
+  }
   const geometry::Pose& basePose() const { return d_.base; }
   const geometry::Pose& toolOffset() const { return d_.tool; }
   /// The validated description (to derive a variant, e.g. with other limits).
@@ -182,6 +198,10 @@ class SerialChain {
     std::array<geometry::Pose, Dof + 1> X;
     forward(q, X.data());
     Jacobian J = Jacobian::Zero();
+    if (d_.joints) {
+      axisJacobian(X.data(), link, p, J);
+      return J;
+    }
     for (int j = 0; j < link; ++j) {
       const auto& F = X[static_cast<std::size_t>(j)];
       const geometry::Vec3 z = F.linear().col(2);
@@ -203,8 +223,56 @@ class SerialChain {
     return C;
   }
 
+  void validateJoint(const std::string& who, int i) {
+    const auto k = static_cast<std::size_t>(i);
+    const AxisJoint& j = (*d_.joints)[k];
+    const std::string at = who + "joints[" + std::to_string(i) + "] ";
+    if (!j.axis.allFinite() || std::abs(j.axis.norm() - 1.0) > 1e-9)
+      throw std::invalid_argument(at + "axis is not a finite unit vector");
+    if (!j.post.matrix().allFinite()) throw std::invalid_argument(at + "post is not finite");
+    coordinate_[k] = detail::coordinateAxis(j.axis, sign_[k]);
+  }
+
+  // Column j moves about (along) joint j+1's axis, constant in frame j: [u × (p − o_j); u]
+  // for a revolute joint, [u; 0] for a prismatic one.
+  void axisJacobian(const geometry::Pose* X, int link, const geometry::Vec3& p, Jacobian& J) const {
+    for (int j = 0; j < link; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const auto& F = X[j];
+      const AxisJoint& joint = (*d_.joints)[k];
+      const geometry::Vec3 u = coordinate_[k] >= 0
+                                   ? geometry::Vec3(sign_[k] * F.linear().col(coordinate_[k]))
+                                   : geometry::Vec3(F.linear() * joint.axis);
+      if (joint.type == JointType::Prismatic) {
+        J.template block<3, 1>(0, j) = u;
+        continue;
+      }
+      J.template block<3, 1>(0, j) = u.cross(p - F.translation());
+      J.template block<3, 1>(3, j) = u;
+    }
+  }
+
+  void forwardAxis(const Configuration& q, geometry::Pose* X) const {
+    Eigen::Matrix3d R;
+    geometry::Vec3 t;
+    for (int i = 0; i < Dof; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      axisJointTransform((*d_.joints)[k], coordinate_[k], sign_[k], q[i], R, t);
+      const geometry::Pose& P = X[i];
+      geometry::Pose& N = X[i + 1];
+      N.linear().noalias() = P.linear() * R;
+      N.translation().noalias() = P.linear() * t;
+      N.translation() += P.translation();
+      N.makeAffine();
+    }
+  }
+
   void forward(const Configuration& q, geometry::Pose* X) const {
     X[0] = d_.base;
+    if (d_.joints) {
+      forwardAxis(q, X);
+      return;
+    }
     for (int i = 0; i < Dof; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const DhParameters& p = d_.dh[k];
@@ -227,6 +295,8 @@ class SerialChain {
   Description d_;
   std::array<double, Dof> cos_alpha_{};
   std::array<double, Dof> sin_alpha_{};
+  std::array<int, Dof> coordinate_{};  ///< axis joints: k when the axis is ±e_k, else -1
+  std::array<double, Dof> sign_{};
 };
 
 }  // namespace ece::robot
