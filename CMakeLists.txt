@@ -19,6 +19,9 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
+# URDF robots: parsed in ece::core only (src/core/io), never in a public header. urdfdom ships
+# no version file, hence no version here.
+find_package(urdfdom REQUIRED)
 
 # ---------------------------------------------------------------------------
 # The header-only library (ece::ece). Every public header is in the FILE_SET (installed), and

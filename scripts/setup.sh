@@ -5,7 +5,7 @@
 # Works as root on a fresh machine (uses sudo when not root and sudo exists).
 set -euo pipefail
 
-packages=(build-essential cmake git libeigen3-dev libnanoflann-dev catch2 libcli11-dev nlohmann-json3-dev)
+packages=(build-essential cmake git libeigen3-dev libnanoflann-dev catch2 libcli11-dev nlohmann-json3-dev liburdfdom-dev)
 if [[ "${1:-}" == "--peers" ]]; then
   packages+=(libfcl-dev libompl-dev libbullet-dev)
 fi

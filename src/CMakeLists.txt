@@ -7,9 +7,12 @@
 
 # ece::core — the non-template code of geometry, scene, io and workspace, compiled once. Linking
 # it sets ECE_COMPILED_LIBRARY, so the headers only declare those functions (core/config.hpp).
-add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp)
+add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp
+                            core/io/urdf_robot.cpp core/io/urdf_bodies.cpp)
 add_library(ece::core ALIAS ece_core)
-target_link_libraries(ece_core PUBLIC ece PRIVATE $<BUILD_INTERFACE:ece_warnings>)
+# urdfdom is private (no public header names it); a static library still hands it to whoever
+# links ece::core, so the installed config finds it too (cmake/eceConfig.cmake.in).
+target_link_libraries(ece_core PUBLIC ece PRIVATE urdfdom::urdfdom_model $<BUILD_INTERFACE:ece_warnings>)
 target_compile_definitions(ece_core PUBLIC ECE_COMPILED_LIBRARY)
 set_target_properties(ece_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 

@@ -43,7 +43,8 @@ ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::s
 /// problem file and made lexically normal (the path a "scene file not found" error shows).
 using SceneFiles = std::map<std::string, std::string, std::less<>>;
 
-/// parseProblemText with a scene file taken from `scenes` instead of the disk: parsed with
+/// parseProblemText with a scene file (and a "urdf" robot's file) taken from `scenes` instead of
+/// the disk: parsed with
 /// `limits` (the size cap applies to its text) and the same messages as loadScene; a path that
 /// is not a key is "scene file not found", as on the disk. An inline scene needs no entry.
 ECE_INLINE scene::Problem parseProblemText(const std::string& text, const std::string& file,

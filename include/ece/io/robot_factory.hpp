@@ -2,7 +2,7 @@
 //
 // Usage:
 //   ece::io::visitRobot(problem.robot, [&](const auto& robot) {
-//     using R = std::decay_t<decltype(robot)>;       // PlanarGripper or BarrettWam
+//     using R = std::decay_t<decltype(robot)>;  // PlanarGripper or SerialChain<7> (WAM, URDF)
 //     auto q0 = ece::io::toConfiguration<R>(problem.start.mean, "/start/mean");
 //     ...
 //   });
@@ -55,8 +55,18 @@ decltype(auto) visitRobot(const scene::RobotSpec& spec, F&& f) {
     }
     return std::forward<F>(f)(std::as_const(wam));
   }
+  if (spec.type == "urdf") {
+    using R = robot::SerialChain<7>;  // = BarrettWam: one set of compiled planners for both
+    if (!spec.chain) throw std::invalid_argument("/robot: the URDF chain was not loaded");
+    if (!limits) return std::forward<F>(f)(*spec.chain);
+    auto d = spec.chain->description();
+    d.lower = toConfiguration<R>(spec.lower_limits, "/robot/limits/lower");
+    d.upper = toConfiguration<R>(spec.upper_limits, "/robot/limits/upper");
+    const R robot(std::move(d));
+    return std::forward<F>(f)(robot);
+  }
   throw std::invalid_argument("/robot/type: unknown robot type \"" + spec.type +
-                              "\" (expected \"planar_gripper\" or \"wam\")");
+                              "\" (expected \"planar_gripper\", \"wam\" or \"urdf\")");
 }
 
 }  // namespace ece::io

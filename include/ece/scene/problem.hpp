@@ -11,9 +11,11 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "ece/core/defaults.hpp"
+#include "ece/robot/serial_chain.hpp"
 #include "ece/scene/scene.hpp"
 
 namespace ece::scene {
@@ -25,10 +27,13 @@ enum class SensorKind { Tactile, Force, Oracle };
 enum class NoiseKind { Paper, GainError };
 
 struct RobotSpec {
-  std::string type;                                     ///< "planar_gripper" | "wam"
+  std::string type;                                     ///< "planar_gripper" | "wam" | "urdf"
   geometry::Vec3 base_offset = geometry::Vec3::Zero();  ///< world translation of the base
   Eigen::VectorXd lower_limits;  ///< joint limits overriding the robot's own; empty: keep them
   Eigen::VectorXd upper_limits;
+  /// "urdf": the chain read from the file at load (immutable, shared by copies of the problem);
+  /// 7 joints, the built-in WAM's type, so the planners compiled for it serve it.
+  std::shared_ptr<const robot::SerialChain<7>> chain;
 };
 
 struct StartSpec {

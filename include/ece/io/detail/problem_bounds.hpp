@@ -34,6 +34,12 @@ struct RobotRanges {
   const char* unit = "m";
 };
 
+/// True when joint i turns (radians): the WAM's, and a URDF chain's revolute joints.
+inline bool jointRevolute(const scene::Problem& p, int i) {
+  if (p.robot.type == "wam") return true;
+  return p.robot.type == "urdf" && p.robot.chain && !p.robot.chain->prismatic(i);
+}
+
 inline RobotRanges robotRanges(const scene::Problem& p) {
   return visitRobot(p.robot, [&](const auto& robot) {
     using R = std::decay_t<decltype(robot)>;
@@ -43,7 +49,12 @@ inline RobotRanges robotRanges(const scene::Problem& p) {
     r.tool_start = robot.toolPose(toConfiguration<R>(p.start.mean, "/start/mean")).translation();
     r.tool_goal = robot.toolPose(toConfiguration<R>(p.goal.configuration, "/goal/configuration"))
                       .translation();
-    r.unit = p.robot.type == "wam" ? "rad" : "m";
+    bool all = true, none = true;
+    for (int i = 0; i < R::kDof; ++i) {
+      all = all && jointRevolute(p, i);
+      none = none && !jointRevolute(p, i);
+    }
+    r.unit = all ? "rad" : none ? "m" : "rad or m";
     return r;
   });
 }
@@ -55,12 +66,11 @@ inline void checkRobotValues(const Node& root, const scene::Problem& p) {
     for (int i = 0; i < 3; ++i) worldLength(b->at(i), p.robot.base_offset[i]);
   const auto lim = robot.optional("limits");
   if (!lim) return;
-  const bool revolute = p.robot.type == "wam";
   for (const char* side : {"lower", "upper"}) {
     const Node v = lim->child(side);
     const Eigen::VectorXd& q = side[0] == 'l' ? p.robot.lower_limits : p.robot.upper_limits;
     for (int i = 0; i < q.size(); ++i) {
-      if (!revolute) {
+      if (!jointRevolute(p, i)) {
         worldLength(v.at(i), q[i]);
       } else if (std::abs(q[i]) > kMaxRevoluteLimit + 1e-9) {
         v.at(i).failValue(

@@ -9,6 +9,7 @@
 #include "ece/io/detail/json_reader.hpp"
 #include "ece/io/detail/problem_bounds.hpp"
 #include "ece/io/detail/scene_io_impl.hpp"
+#include "ece/io/detail/urdf_spec_io.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/scene_io.hpp"
 #include "ece/scene/problem.hpp"
@@ -19,19 +20,22 @@ namespace ece::io {
 ECE_INLINE int robotDof(const std::string& type) {
   if (type == "planar_gripper") return 2;
   if (type == "wam") return 7;
+  if (type == "urdf") return kUrdfDof;  // the only count compiled; others fail at load
   return -1;
 }
 
 namespace detail {
 
 /// Scale for angles of an object with an optional sibling "unit": "rad" (default) | "deg".
+/// `revolute`: every joint is (a URDF chain with a prismatic joint takes radians and metres).
 inline double angleScale(const Node& obj, bool revolute) {
   const auto u = obj.optional("unit");
   if (!u) return 1.0;
   const std::string unit = u->string();
   if (unit == "rad") return 1.0;
   if (unit == "deg") {
-    if (!revolute) u->failValue("\"deg\" applies to revolute robots only (this one is prismatic)");
+    if (!revolute)
+      u->failValue("\"deg\" applies to all-revolute robots only (this one has a prismatic joint)");
     return std::numbers::pi / 180.0;
   }
   u->failValue("unknown unit (expected \"rad\" or \"deg\")");
@@ -91,12 +95,21 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
                                  : std::filesystem::path(file).stem().string();
 
   const Node robot = root.child("robot");
-  robot.allowOnly({"type", "base_offset", "limits"});
   const Node type = robot.child("type");
   p.robot.type = type.string();
   const int dof = robotDof(p.robot.type);
-  if (dof < 0) type.failValue("unknown robot type (expected \"planar_gripper\" or \"wam\")");
-  const bool revolute = p.robot.type == "wam";
+  if (dof < 0)
+    type.failValue("unknown robot type (expected \"planar_gripper\", \"wam\" or \"urdf\")");
+  bool revolute = p.robot.type == "wam";
+  if (p.robot.type == "urdf") {
+    robot.allowOnly({"type", "base_offset", "limits", "file", "root", "tool", "tool_offset",
+                     "sensors", "collision_overrides", "allowed_collisions"});
+    p.robot.chain = loadUrdfRobot(robot, file, limits, scenes);
+    revolute = true;
+    for (int i = 0; i < dof; ++i) revolute = revolute && !p.robot.chain->prismatic(i);
+  } else {
+    robot.allowOnly({"type", "base_offset", "limits"});
+  }
   if (auto b = robot.optional("base_offset")) p.robot.base_offset = b->vector(3);
   if (auto lim = robot.optional("limits")) {
     lim->allowOnly({"lower", "upper", "unit"});
