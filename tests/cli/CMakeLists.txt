@@ -47,6 +47,17 @@ ece_cli_expect(huge_sigma_init 2 "huge_sigma_init.json: /start/sigma_init/1: exp
 ece_cli_expect(huge_tolerance 2 "huge_tolerance.json: /goal/tolerance: expected a tolerance < [0-9.]+ m.*got 500" check ${B}/huge_tolerance.json)
 ece_cli_expect(huge_box 2 "huge_box.json: /scene/obstacles/0/size/0: expected at most 1000 m.*got 1e\\+300" plan ${B}/huge_box.json --time-limit 5)
 
+# URDF robots (ece/io/urdf_robot.hpp, docs/robots.md): the URDF file and its element, or the
+# problem's JSON pointer for the robot object's own lists.
+ece_cli_expect(urdf_missing_file 2 "urdf/nonexistent.urdf: cannot open file" check ${B}/urdf_missing_file.json)
+ece_cli_expect(urdf_malformed 2 "malformed.urdf: not a valid URDF" check ${B}/urdf_malformed.json)
+ece_cli_expect(urdf_mesh 2 "mesh.urdf: link \"hand\" <collision> 0: is a mesh \\(package://arm/hand.stl\\).*collision_overrides" check ${B}/urdf_mesh.json)
+ece_cli_expect(urdf_six_joints 2 "six.urdf: chain \"link0\" -> \"link6\": has 6 moving joints; only 7-joint chains are compiled" check ${B}/urdf_six_joints.json)
+ece_cli_expect(urdf_floating 2 "floating.urdf: joint \"j3\": joint type \"floating\" is not supported" plan ${B}/urdf_floating.json)
+ece_cli_expect(urdf_no_tool 2 "urdf_no_tool.json: /robot/tool: no link \"flange\"" check ${B}/urdf_no_tool.json)
+ece_cli_expect(urdf_unknown_sensor 2 "urdf_unknown_sensor.json: /robot/sensors/0: no collision body or chain link with bodies named \"ball\"" plan ${B}/urdf_unknown_sensor.json)
+ece_cli_expect(urdf_wam_check 0 "wam_wall" check ${P}/wam_wall_urdf.json)
+
 # The bounded reader (ece/io/bounded_read.hpp): 100 000 nested arrays once overflowed the
 # parser's stack (SIGSEGV), and a scene naming an endless device was read until memory ran out.
 string(REPEAT "[" 100000 open)

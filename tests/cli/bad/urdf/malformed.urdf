@@ -1,0 +1,1 @@
+<robot name="arm"><link name="link0"></robot
