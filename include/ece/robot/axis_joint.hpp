@@ -45,6 +45,23 @@ inline int coordinateAxis(const geometry::Vec3& axis, double& sign) {
   return -1;
 }
 
+/// R = rows a, b of P turned by (c, s), row k kept; t likewise from p.
+template <int A, int B, int K>
+inline void turnRows(double c, double s, const geometry::Pose& post, geometry::Mat3& R,
+                     geometry::Vec3& t) {
+  const auto& M = post.matrix();  // 4x4, column-major: read each entry once, in place
+  for (int col = 0; col < 3; ++col) {
+    const double a = M(A, col), b = M(B, col);
+    R(A, col) = c * a - s * b;
+    R(B, col) = s * a + c * b;
+    R(K, col) = M(K, col);
+  }
+  const double a = M(A, 3), b = M(B, 3);
+  t[A] = c * a - s * b;
+  t[B] = s * a + c * b;
+  t[K] = M(K, 3);
+}
+
 }  // namespace detail
 
 /// Motion(q)·post as a local transform (rotation and translation written separately).
@@ -52,31 +69,33 @@ inline int coordinateAxis(const geometry::Vec3& axis, double& sign) {
 /// Rodrigues products of zeros that round), and Rz(q)·Tz(d)Tx(a)Rx(α) equals the DH closed form.
 inline void axisJointTransform(const AxisJoint& j, int coordinate, double sign, double q,
                                geometry::Mat3& R, geometry::Vec3& t) {
-  const geometry::Mat3& P = j.post.linear();
-  const geometry::Vec3 p = j.post.translation();
   if (j.type == JointType::Prismatic) {
-    R = P;
-    t = p + q * j.axis;
+    R = j.post.linear();
+    t = j.post.translation() + q * j.axis;
     return;
   }
   if (coordinate < 0) {
     const geometry::Mat3 M = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
-    R.noalias() = M * P;
-    t.noalias() = M * p;
+    R.noalias() = M * j.post.linear();
+    t.noalias() = M * j.post.translation();
     return;
   }
-  // Rotation about e_k: rows a, b (the other two axes, cyclic) turn; row k stays.
-  const int a = (coordinate + 1) % 3, b = (coordinate + 2) % 3;
+  // Rotation about e_k turns rows a, b (the other two axes, cyclic) and keeps row k; the row
+  // indices are template arguments, so each case is straight-line code. (SerialChain writes the
+  // z case out in its own loop: it is the common one, and the call cost a quarter of it.)
   const double th = sign * q;
   const double c = std::cos(th), s = std::sin(th);
-  R.row(coordinate) = P.row(coordinate);
-  t[coordinate] = p[coordinate];
-  for (int col = 0; col < 3; ++col) {
-    R(a, col) = c * P(a, col) - s * P(b, col);
-    R(b, col) = s * P(a, col) + c * P(b, col);
+  switch (coordinate) {
+    case 0:
+      detail::turnRows<1, 2, 0>(c, s, j.post, R, t);
+      break;
+    case 1:
+      detail::turnRows<2, 0, 1>(c, s, j.post, R, t);
+      break;
+    default:
+      detail::turnRows<0, 1, 2>(c, s, j.post, R, t);
+      break;
   }
-  t[a] = c * p[a] - s * p[b];
-  t[b] = s * p[a] + c * p[b];
 }
 
 }  // namespace ece::robot

@@ -257,7 +257,20 @@ class SerialChain {
     geometry::Vec3 t;
     for (int i = 0; i < Dof; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      axisJointTransform((*d_.joints)[k], coordinate_[k], sign_[k], q[i], R, t);
+      const AxisJoint& j = (*d_.joints)[k];
+      if (coordinate_[k] == 2 && j.type == JointType::Revolute) {
+        // Rz(±q)·post written out here, the common case (axisJointTransform's rows 0, 1): through
+        // that call and its switch the URDF WAM's bodyPoses took a quarter longer than DH's.
+        const double th = sign_[k] * q[i];
+        const double c = std::cos(th), s = std::sin(th);
+        const auto& M = j.post.matrix();
+        R << c * M(0, 0) - s * M(1, 0), c * M(0, 1) - s * M(1, 1), c * M(0, 2) - s * M(1, 2),
+            s * M(0, 0) + c * M(1, 0), s * M(0, 1) + c * M(1, 1), s * M(0, 2) + c * M(1, 2),
+            M(2, 0), M(2, 1), M(2, 2);
+        t << c * M(0, 3) - s * M(1, 3), s * M(0, 3) + c * M(1, 3), M(2, 3);
+      } else {
+        axisJointTransform(j, coordinate_[k], sign_[k], q[i], R, t);
+      }
       const geometry::Pose& P = X[i];
       geometry::Pose& N = X[i + 1];
       N.linear().noalias() = P.linear() * R;
