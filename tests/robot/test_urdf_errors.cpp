@@ -60,7 +60,7 @@ std::string errorOf(const io::UrdfRobotSpec& s) {
 
 }  // namespace
 
-TEST_CASE("a 7-joint URDF chain loads; fixed side links fold into their link") {
+TEST_CASE("a 7-joint URDF chain loads and its fixed side links fold into their link") {
   const std::string f =
       write("ok.urdf", chain(7,
                              "<link name=\"cam\"><collision><geometry><box size=\"0.1 0.2 0.3\"/>"

@@ -2,6 +2,7 @@
 // the XML, this file walks the chain from the root link to the tool link, folds fixed joints
 // into the neighbouring transforms (robot/axis_joint.hpp says which way and why) and turns
 // collision primitives into bodies. urdfdom stays here, out of every public header.
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
@@ -18,6 +19,23 @@ namespace ece::io {
 namespace urdf_detail {
 
 namespace {
+
+/// urdfdom reports why it refuses a file through console_bridge (to stderr by default); this
+/// collects the errors while one file is parsed so the LoadError carries them. console_bridge's
+/// handler is process-wide: loading URDF files from several threads at once would mix messages.
+class Capture : public console_bridge::OutputHandler {
+ public:
+  Capture() { console_bridge::useOutputHandler(this); }
+  ~Capture() override { console_bridge::restorePreviousOutputHandler(); }
+  Capture(const Capture&) = delete;
+  Capture& operator=(const Capture&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!errors.empty()) errors += "; ";
+    errors += text;
+  }
+  std::string errors;
+};
 
 /// The joints from root down to tool, in order; throws when tool is not below root.
 std::vector<urdf::JointConstSharedPtr> pathJoints(const Context& c,
@@ -152,15 +170,17 @@ UrdfChain parseUrdfChain(const UrdfRobotSpec& spec, const std::string& text,
   checkTextSize(spec.file, text.size(), limits);
   urdf_detail::Context c;
   c.spec = &spec;
+  std::string why;
   try {
+    const urdf_detail::Capture capture;
     c.model = urdf::parseURDF(text);
+    why = capture.errors;
   } catch (const std::exception& e) {
     throw LoadError(spec.file, "", std::string("not a valid URDF: ") + e.what());
   }
   if (!c.model)
     throw LoadError(spec.file, "",
-                    "not a valid URDF (malformed XML or a missing element; urdfdom's reason is "
-                    "printed above)");
+                    "not a valid URDF: " + (why.empty() ? std::string("urdfdom refused it") : why));
   const urdf::LinkConstSharedPtr root =
       spec.root.empty() ? c.model->getRoot() : c.model->getLink(spec.root);
   if (!root) c.failSpec("/robot/root", "no link \"" + spec.root + "\" in " + spec.file);
