@@ -57,6 +57,14 @@ ece_cli_expect(urdf_floating 2 "floating.urdf: joint \"j3\": joint type \"floati
 ece_cli_expect(urdf_no_tool 2 "urdf_no_tool.json: /robot/tool: no link \"flange\"" check ${B}/urdf_no_tool.json)
 ece_cli_expect(urdf_unknown_sensor 2 "urdf_unknown_sensor.json: /robot/sensors/0: no collision body or chain link with bodies named \"ball\"" plan ${B}/urdf_unknown_sensor.json)
 ece_cli_expect(urdf_wam_check 0 "wam_wall" check ${P}/wam_wall_urdf.json)
+# The URDF WAM (data/robots/barrett_wam.urdf) plans the built-in WAM's bytes (docs/robots.md).
+foreach(planner cerrt concerrt)
+  add_test(NAME cli:urdf_same_plan_${planner}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ece_cli> -DP=${P} -DPLANNER=${planner} -DSEED=1
+                   -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/same_plan_${planner}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/same_plan.cmake)
+  set_tests_properties(cli:urdf_same_plan_${planner} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # The bounded reader (ece/io/bounded_read.hpp): 100 000 nested arrays once overflowed the
 # parser's stack (SIGSEGV), and a scene naming an endless device was read until memory ran out.

@@ -169,3 +169,19 @@ TEST_CASE("URDF-style joints: prismatic and oblique axes match central differenc
   const geometry::Vec3 axis = X[1].linear() * geometry::Vec3(0, 0, -1);
   CHECK((c.toolPose(q2).translation() - c.toolPose(q).translation() - 0.25 * axis).norm() < 1e-12);
 }
+
+TEST_CASE("the Panda URDF: published limits, flange at (0.088, 0, 0.926) pointing down at q = 0") {
+  io::UrdfRobotSpec s;
+  s.file = kData + "/robots/panda.urdf";
+  s.tool = "panda_link8";
+  s.sensors = {"tool"};
+  const io::UrdfChain panda = io::loadUrdfChain(s);
+  CHECK(panda.name() == "panda");
+  CHECK(panda.lowerLimits()[3] == -3.0718);
+  CHECK(panda.upperLimits()[5] == 3.7525);
+  REQUIRE(panda.bodies().size() == 1);
+  CHECK(panda.bodies()[0].is_sensor);
+  const geometry::Pose F = panda.toolPose(io::UrdfChain::Configuration::Zero());
+  CHECK((F.translation() - geometry::Vec3(0.088, 0, 0.926)).norm() < 1e-12);
+  CHECK((F.linear().col(2) - geometry::Vec3(0, 0, -1)).norm() < 1e-12);
+}
