@@ -1,0 +1,1 @@
+ece_add_bench(robot_urdf bench_urdf.cpp)
