@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "ece/io/load_error.hpp"
@@ -176,4 +177,17 @@ TEST_CASE("a problem parsed from memory takes its URDF from the files given, not
   CHECK(p.robot.chain->upperLimits()[6] == 1.0);
   CHECK_THROWS_WITH(io::parseProblemText(problem, "other/p.json", files),
                     Contains("other/p.json: /robot/file: URDF file not found"));
+}
+
+TEST_CASE("continuous joints get one turn each way, prismatic joints translate along their axis") {
+  const io::UrdfChain c = io::loadUrdfChain(spec(write("cont.urdf", chain(7, "", "continuous"))));
+  CHECK(c.lowerLimits()[2] == -2 * std::numbers::pi);
+  CHECK(c.upperLimits()[2] == 2 * std::numbers::pi);
+  CHECK_FALSE(c.prismatic(2));
+  const io::UrdfChain p = io::loadUrdfChain(spec(write("prism.urdf", chain(7, "", "prismatic"))));
+  CHECK(p.prismatic(2));
+  io::UrdfChain::Configuration q = io::UrdfChain::Configuration::Zero();
+  const double z0 = p.toolPose(q).translation().z();
+  q[2] = 0.25;  // axis z of a chain that is straight up at q = 0
+  CHECK(p.toolPose(q).translation().z() - z0 == Approx(0.25));
 }
