@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs what ece needs from Debian 12 packages, and only what is missing.
 #   bash scripts/setup.sh           # build + test dependencies
-#   bash scripts/setup.sh --peers   # also FCL, OMPL, Bullet (benches and cross-check tests)
+#   bash scripts/setup.sh --peers   # also FCL, OMPL, Bullet (benches and cross-check tests) and
+#                                   # ompl-demos (its ompl_benchmark_statistics reads our OMPL logs)
 # Works as root on a fresh machine (uses sudo when not root and sudo exists).
 set -euo pipefail
 
 packages=(build-essential cmake git libeigen3-dev libnanoflann-dev catch2 libcli11-dev nlohmann-json3-dev liburdfdom-dev)
 if [[ "${1:-}" == "--peers" ]]; then
-  packages+=(libfcl-dev libompl-dev libbullet-dev)
+  packages+=(libfcl-dev libompl-dev libbullet-dev ompl-demos python3)
 fi
 
 missing=()
