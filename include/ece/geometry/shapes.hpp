@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -39,13 +40,21 @@ struct Capsule {
   double half_length = 0.0;
 };
 
+/// Solid cylinder along the frame's z axis from -half_length to +half_length (the Capsule's
+/// convention) with flat caps of the given radius.
+struct Cylinder {
+  double radius = 0.0;
+  double half_length = 0.0;
+};
+
 /// Solid half-space { x : normal . x <= offset } in the frame; normal is unit length.
 struct HalfSpace {
   Vec3 normal = Vec3::UnitZ();
   double offset = 0.0;
 };
 
-using Shape = std::variant<Sphere, Box, Capsule, HalfSpace>;
+// Cylinder is appended last: the older alternatives keep their indices (kindName, tests).
+using Shape = std::variant<Sphere, Box, Capsule, HalfSpace, Cylinder>;
 
 /// Axis-aligned bounding box in world coordinates (empty when min > max).
 struct Aabb {
@@ -103,6 +112,15 @@ inline Aabb aabb(const Shape& shape, const Pose& pose) {
                        r2 = std::abs(m[10] * s.half_length), r = s.radius;
           return {Vec3(m[12] - r0 - r, m[13] - r1 - r, m[14] - r2 - r),
                   Vec3(m[12] + r0 + r, m[13] + r1 + r, m[14] + r2 + r)};
+        } else if constexpr (std::is_same_v<S, Cylinder>) {
+          // Exact: along world axis i the cap discs reach r sqrt(1 - a_i^2), the axis h |a_i|.
+          double e[3];
+          for (int i = 0; i < 3; ++i) {
+            const double a = m[8 + i];
+            e[i] = s.radius * std::sqrt(std::max(0.0, 1.0 - a * a)) + s.half_length * std::abs(a);
+          }
+          return {Vec3(m[12] - e[0], m[13] - e[1], m[14] - e[2]),
+                  Vec3(m[12] + e[0], m[13] + e[1], m[14] + e[2])};
         } else {
           Aabb b{Vec3::Constant(-inf), Vec3::Constant(inf)};
           const Vec3 n = pose.linear() * s.normal;
@@ -123,7 +141,7 @@ inline Aabb aabb(const Shape& shape, const Pose& pose) {
 
 /// Short name of the shape kind, for messages and files ("sphere", "box", ...).
 inline std::string_view kindName(const Shape& shape) {
-  constexpr std::string_view names[] = {"sphere", "box", "capsule", "halfspace"};
+  constexpr std::string_view names[] = {"sphere", "box", "capsule", "halfspace", "cylinder"};
   return names[shape.index()];
 }
 

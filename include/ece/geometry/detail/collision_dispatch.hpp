@@ -1,8 +1,9 @@
 // ece/geometry/detail/collision_dispatch.hpp — collide() and distance() for every shape pair.
 //
 // One std::visit over both variants selects the kernel of the ordered pair. Kernels exist
-// for (sphere|box|capsule, halfspace), sphere-sphere, sphere-box, sphere-capsule, box-box,
-// capsule-box and capsule-capsule; the swapped pairs call the same kernel and flip the
+// for (sphere|box|capsule|cylinder, halfspace), sphere-sphere, sphere-box, sphere-capsule,
+// box-box, capsule-box, capsule-capsule, sphere-cylinder, cylinder-box, cylinder-cylinder and
+// capsule-cylinder; the swapped pairs call the same kernel and flip the
 // normal and the witness points, so collide(a, b) and collide(b, a) agree exactly.
 // Boolean requests call overlap() only and never build contact data.
 #pragma once
@@ -13,6 +14,7 @@
 
 #include "ece/geometry/collision.hpp"
 #include "ece/geometry/detail/kernels_box.hpp"
+#include "ece/geometry/detail/kernels_cylinder.hpp"
 #include "ece/geometry/detail/kernels_halfspace.hpp"
 #include "ece/geometry/detail/kernels_round.hpp"
 
