@@ -50,6 +50,13 @@ inline geometry::Vec3 supportPoint(const geometry::Shape& s, const geometry::Pos
         } else if constexpr (std::is_same_v<S, geometry::Capsule>) {
           const geometry::Vec3 a = X.linear().col(2);
           return c + (a.dot(n) > 0 ? -1.0 : 1.0) * sh.half_length * a - sh.radius * n;
+        } else if constexpr (std::is_same_v<S, geometry::Cylinder>) {
+          // The lower cap's rim point below the centre (the cap's centre when n is the axis).
+          const geometry::Vec3 a = X.linear().col(2);
+          const geometry::Vec3 radial = n - a.dot(n) * a;
+          const double rl = radial.norm();
+          return c + (a.dot(n) > 0 ? -1.0 : 1.0) * sh.half_length * a -
+                 (rl > 1e-12 ? sh.radius / rl : 0.0) * radial;
         } else {
           return c;  // half-spaces are never robot bodies
         }

@@ -69,6 +69,14 @@ inline std::vector<Vec2> outline(const View& view, const geometry::Shape& shape,
         } else if constexpr (std::is_same_v<S, geometry::Capsule>) {
           ring(X * Vec3(0, 0, s.half_length), s.radius);
           ring(X * Vec3(0, 0, -s.half_length), s.radius);
+        } else if constexpr (std::is_same_v<S, geometry::Cylinder>) {
+          for (double z : {-s.half_length, s.half_length}) {  // the two cap rims, in 3-D
+            for (int i = 0; i < 24; ++i) {
+              const double a = 2 * std::numbers::pi * i / 24;
+              pts.push_back(
+                  view.project(X * Vec3(s.radius * std::cos(a), s.radius * std::sin(a), z)));
+            }
+          }
         }
       },
       shape);

@@ -43,6 +43,11 @@ ECE_INLINE double pointSignedDistance(const geometry::Shape& shape, const geomet
         } else if constexpr (std::is_same_v<S, geometry::Capsule>) {
           const double z = std::clamp(l.z(), -s.half_length, s.half_length);
           return (l - geometry::Vec3(0, 0, z)).norm() - s.radius;
+        } else if constexpr (std::is_same_v<S, geometry::Cylinder>) {
+          // As for a box: the distance to the rectangle (rho, z) <= (r, h) in the meridian plane.
+          const double qr = std::hypot(l.x(), l.y()) - s.radius,
+                       qz = std::abs(l.z()) - s.half_length;
+          return std::hypot(std::max(qr, 0.0), std::max(qz, 0.0)) + std::min(std::max(qr, qz), 0.0);
         } else {
           return s.normal.dot(l) - s.offset;
         }
