@@ -6,7 +6,8 @@
 //   ece::scene::Scene t = ece::io::parseSceneText(text, "memory/scene.json");  // same checks
 //
 // Obstacles are boxes (full sizes), spheres, capsules (full segment length along the local z
-// axis) and half-spaces, placed by a centre and optional roll-pitch-yaw (R = Rz·Ry·Rx).
+// axis), cylinders (radius and half_length along the local z axis) and half-spaces, placed by a
+// centre and optional roll-pitch-yaw (R = Rz·Ry·Rx).
 #pragma once
 
 #include <string>
