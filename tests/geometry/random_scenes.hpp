@@ -49,7 +49,7 @@ inline Pose randomRigid(std::mt19937_64& rng) {
   return X;
 }
 
-/// Shape of the given variant index (0 sphere, 1 box, 2 capsule, 3 half-space).
+/// Shape of the given variant index (0 sphere, 1 box, 2 capsule, 3 half-space, 4 cylinder).
 inline Shape randomShape(std::mt19937_64& rng, int kind) {
   switch (kind) {
     case 0:
@@ -59,6 +59,8 @@ inline Shape randomShape(std::mt19937_64& rng, int kind) {
     case 2:  // a few capsules degenerate to spheres
       return Capsule{uniform(rng, 0.03, 0.3),
                      uniform(rng, 0.0, 1.0) < 0.05 ? 0.0 : uniform(rng, 0.0, 0.5)};
+    case 4:  // from flat discs to long rods
+      return Cylinder{uniform(rng, 0.03, 0.4), uniform(rng, 0.01, 0.5)};
     default: {
       std::normal_distribution<double> gauss;
       Vec3 n(gauss(rng), gauss(rng), gauss(rng));

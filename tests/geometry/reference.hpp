@@ -7,7 +7,8 @@
 //  * any n gives a certified lower bound g(n) <= sd; the maximiser is the normal out of B;
 //  * a dense direction search plus local refinement approximates sd from below.
 // Half-spaces have an unbounded support function, so their reference enumerates A's extreme
-// points (box corners, capsule end balls) against the plane instead.
+// points (box corners, capsule end balls, sampled and refined cylinder rims) against the plane
+// instead.
 #pragma once
 
 #include <algorithm>
@@ -30,6 +31,10 @@ inline double support(const Shape& s, const Pose& X, const Vec3& v) {
     for (int i = 0; i < 3; ++i) h += p->half_extents[i] * std::abs(X.linear().col(i).dot(v));
     return h;
   }
+  if (auto* p = std::get_if<Cylinder>(&s)) {
+    const Vec3 a = X.linear().col(2);
+    return c.dot(v) + p->half_length * std::abs(a.dot(v)) + p->radius * (v - a.dot(v) * a).norm();
+  }
   const auto& k = std::get<Capsule>(s);
   return c.dot(v) + k.half_length * std::abs(X.linear().col(2).dot(v)) + k.radius * v.norm();
 }
@@ -45,6 +50,8 @@ inline bool contains(const Shape& s, const Pose& X, const Vec3& p, double tol) {
   if (auto* b = std::get_if<Sphere>(&s)) return q.norm() <= b->radius + tol;
   if (auto* b = std::get_if<Box>(&s)) return (q.cwiseAbs() - b->half_extents).maxCoeff() <= tol;
   if (auto* b = std::get_if<HalfSpace>(&s)) return b->normal.dot(q) <= b->offset + tol;
+  if (auto* b = std::get_if<Cylinder>(&s))
+    return std::abs(q.z()) <= b->half_length + tol && std::hypot(q.x(), q.y()) <= b->radius + tol;
   const auto& k = std::get<Capsule>(s);
   const double z = std::clamp(q.z(), -k.half_length, k.half_length);
   return (q - Vec3(0, 0, z)).norm() <= k.radius + tol;
@@ -65,25 +72,51 @@ inline double halfSpaceDistance(const Shape& a, const Pose& Xa, const HalfSpace&
     }
     return best;
   }
+  if (auto* p = std::get_if<Cylinder>(&a)) {
+    // Not the kernel's closed form: the height over each cap rim, sampled every 5 degrees,
+    // then refined by golden-section search on the angle (the height is a sinusoid in it).
+    for (double z : {-p->half_length, p->half_length}) {
+      auto height = [&](double t) {
+        return n.dot(Xa * Vec3(p->radius * std::cos(t), p->radius * std::sin(t), z)) - o;
+      };
+      int k0 = 0;
+      for (int k = 1; k < 72; ++k)
+        if (height(k * std::numbers::pi / 36) < height(k0 * std::numbers::pi / 36)) k0 = k;
+      double lo = (k0 - 1) * std::numbers::pi / 36, hi = (k0 + 1) * std::numbers::pi / 36;
+      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+      for (int it = 0; it < 80; ++it) {
+        const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
+        if (height(m1) < height(m2))
+          hi = m2;
+        else
+          lo = m1;
+      }
+      best = std::min({best, height(lo), height(0.5 * (lo + hi))});
+    }
+    return best;
+  }
   const auto& k = std::get<Capsule>(a);
   for (double z : {-k.half_length, k.half_length})
     best = std::min(best, n.dot(Xa * Vec3(0, 0, z)) - k.radius - o);
   return best;
 }
 
-/// Any of our bounded shapes as c + R (box with half extents h) + segment (z, hl) + ball r,
-/// so one branch-free support function serves the search.
+/// Any of our bounded shapes as c + R (box with half extents h) + segment (z, hl) + disc in
+/// the xy plane (radius rc) + ball r, so one branch-free support function serves the search.
 struct Convex {
   Vec3 c;
   Mat3 R;
   Vec3 h = Vec3::Zero();
-  double hl = 0.0, r = 0.0;
+  double hl = 0.0, r = 0.0, rc = 0.0;
   Convex(const Shape& s, const Pose& X) : c(X.translation()), R(X.linear()) {
     if (auto* p = std::get_if<Sphere>(&s))
       r = p->radius;
     else if (auto* p = std::get_if<Box>(&s))
       h = p->half_extents;
-    else {
+    else if (auto* p = std::get_if<Cylinder>(&s)) {
+      hl = p->half_length;
+      rc = p->radius;
+    } else {
       const auto& k = std::get<Capsule>(s);
       hl = k.half_length;
       r = k.radius;
@@ -91,7 +124,7 @@ struct Convex {
   }
   double support(const Vec3& v) const {
     const Vec3 p = (R.transpose() * v).cwiseAbs();
-    return c.dot(v) + h.dot(p) + hl * p.z() + r * v.norm();
+    return c.dot(v) + h.dot(p) + hl * p.z() + r * v.norm() + rc * std::hypot(p.x(), p.y());
   }
 };
 

@@ -2,11 +2,13 @@
 // computes them (not against half-spaces).
 //
 // Bands: booleans may differ only when |our distance| <= 1e-6 (FCL's GJK/EPA-based pairs
-// stop at ~1e-6 tolerance). Distances: FCL's sphere-*, capsule-capsule are closed form and
-// must match to 1e-9. Box-box and capsule-box run libccd GJK, which stops early: its value
-// is the length between two points on the shapes, an upper bound, so ours (certified exact
-// in test_collision_random) may never exceed it by more than 1e-9, and at most 0.5% of the
-// poses may differ by more than 1e-4 (we observed up to 0.25 on box-box with FCL 0.7).
+// stop at ~1e-6 tolerance). Cylinders (issue 18): FCL has sphere-cylinder and
+// cylinder-half-space in closed form, the other cylinder pairs through libccd, as above. Distances:
+// FCL's sphere-*, capsule-capsule are closed form and must match to 1e-9. Box-box and capsule-box
+// run libccd GJK, which stops early: its value is the length between two points on the shapes, an
+// upper bound, so ours (certified exact in test_collision_random) may never exceed it by more than
+// 1e-9, and at most 0.5% of the poses may differ by more than 1e-4 (we observed up to 0.25 on
+// box-box with FCL 0.7).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -56,7 +58,8 @@ void runPair(int ka, int kb, std::uint64_t seed) {
     const double gap = d.distance - dres.min_distance;
     max_gap = std::max(max_gap, std::abs(gap));
     if (std::abs(gap) > 1e-4) ++far;
-    const bool gjk = (ka == 1 || kb == 1) && !(ka == 0 || kb == 0);
+    // Closed form in FCL: every sphere pair and capsule-capsule; the rest is libccd GJK.
+    const bool gjk = !(ka == 0 || kb == 0 || (ka == 2 && kb == 2));
     if (gjk ? gap > 1e-9 : std::abs(gap) > 1e-9) {
       if (dist_fail++ == 0)
         first += " distance: ours " + std::to_string(d.distance) + " fcl " +
@@ -65,13 +68,7 @@ void runPair(int ka, int kb, std::uint64_t seed) {
   }
   std::printf(
       "%-9s %-9s poses %d colliding %d distances compared %d max|ours-fcl| %.3g (>1e-4: %d)\n",
-      ka == 0   ? "sphere"
-      : ka == 1 ? "box"
-                : "capsule",
-      kb == 0   ? "sphere"
-      : kb == 1 ? "box"
-      : kb == 2 ? "capsule"
-                : "halfspace",
+      kindName(tst::randomShape(rng, ka)).data(), kindName(tst::randomShape(rng, kb)).data(),
       kPoses, colliding, compared, max_gap, far);
   INFO(first);
   CHECK(bool_fail == 0);
@@ -107,4 +104,19 @@ TEST_CASE("box-halfspace agrees with FCL", "[geometry][fcl]") {
 }
 TEST_CASE("capsule-halfspace agrees with FCL", "[geometry][fcl]") {
   runPair(2, 3, 29);
+}
+TEST_CASE("sphere-cylinder agrees with FCL", "[geometry][fcl][cylinder]") {
+  runPair(0, 4, 30);
+}
+TEST_CASE("cylinder-box agrees with FCL", "[geometry][fcl][cylinder]") {
+  runPair(4, 1, 31);
+}
+TEST_CASE("capsule-cylinder agrees with FCL", "[geometry][fcl][cylinder]") {
+  runPair(2, 4, 32);
+}
+TEST_CASE("cylinder-cylinder agrees with FCL", "[geometry][fcl][cylinder]") {
+  runPair(4, 4, 33);
+}
+TEST_CASE("cylinder-halfspace agrees with FCL", "[geometry][fcl][cylinder]") {
+  runPair(4, 3, 34);
 }
