@@ -87,11 +87,11 @@ void benchPair(const char* name, int ka, int kb, std::uint64_t seed) {
       sink = sink + (fcl::collide(&oa[i], &ob[i], q, r) > 0);
     });
   }
-  std::printf("| %-17s | %5.1f%% | %5.1f%% | %8.1f | %8.1f | %6.2fx | %8.1f | %8.1f | %6.2fx |\n",
+  std::printf("| %-18s | %5.1f%% | %5.1f%% | %8.1f | %8.1f | %6.2fx | %8.1f | %8.1f | %6.2fx |\n",
               name, 100.0 * hits / cases.size(), 100.0 * fcl_hits / cases.size(), ours[0],
               theirs[0], theirs[0] / ours[0], ours[1], theirs[1], theirs[1] / ours[1]);
 #else
-  std::printf("| %-17s | %5.1f%% | %8.1f | %8.1f |\n", name, 100.0 * hits / cases.size(), ours[0],
+  std::printf("| %-18s | %5.1f%% | %8.1f | %8.1f |\n", name, 100.0 * hits / cases.size(), ours[0],
               ours[1]);
 #endif
 }
@@ -102,14 +102,14 @@ int main() {
 #ifdef ECE_HAVE_FCL
   std::printf("ns/query; ratio = throughput ours / FCL (= FCL ns / our ns)\n");
   std::printf(
-      "| pair              | hit ece | hit fcl | bool ece | bool fcl |  ratio | "
+      "| pair               | hit ece | hit fcl | bool ece | bool fcl |  ratio | "
       "cont ece | cont fcl |  ratio |\n");
   std::printf(
-      "|-------------------|--------:|--------:|---------:|---------:|-------:|"
+      "|--------------------|--------:|--------:|---------:|---------:|-------:|"
       "---------:|---------:|-------:|\n");
 #else
   std::printf("FCL absent (ECE_HAVE_FCL off): timing ece only, ns/query\n");
-  std::printf("| pair              |   hit  |  boolean |  contact |\n");
+  std::printf("| pair               |   hit  |  boolean |  contact |\n");
 #endif
   benchPair("box-box", 1, 1, 1);
   benchPair("sphere-box", 0, 1, 2);
@@ -118,5 +118,10 @@ int main() {
   benchPair("capsule-capsule", 2, 2, 5);
   benchPair("sphere-halfspace", 0, 3, 6);
   benchPair("box-halfspace", 1, 3, 7);
+  benchPair("sphere-cylinder", 0, 4, 8);
+  benchPair("cylinder-box", 4, 1, 9);
+  benchPair("capsule-cylinder", 2, 4, 10);
+  benchPair("cylinder-cylinder", 4, 4, 11);
+  benchPair("cylinder-halfspace", 4, 3, 12);
   return sink == 42 ? 1 : 0;
 }
