@@ -4,7 +4,7 @@
 //
 // Bands. The GJK/EPA pairs (cylinder-box, cylinder-cylinder, capsule-cylinder) stop at
 // 1e-12 x size (GJK) and 1e-11 x size (EPA) (kernels_cylinder.hpp); next to touching GJK can
-// stall on rounding and the EPA bound takes over, observed within 3.4e-9 of the gap. So
+// stall on rounding and the EPA bound takes over (seen within 3.4e-9 of the gap). So
 // distances must agree to kBand = 1e-8 and booleans must follow the sign of every gap of
 // 1e-9 or more. Sphere-cylinder and cylinder-half-space are closed form (1e-12).
 #include <catch2/catch.hpp>

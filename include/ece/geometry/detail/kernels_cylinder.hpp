@@ -7,12 +7,17 @@
 // its radius) go through GJK (gjk.hpp) and, when the cores overlap, EPA (epa.hpp); the
 // capsule's radius is then added, which is exact. Precision, with s = the sum of the two
 // cores' extents (half diagonal + half length + radius, about the shapes' size):
-//  * booleans decide by a certificate (a separating direction, a pair of points within the
-//    margin, or a simplex holding the origin); only pairs within kGjkTol s = 1e-12 s of
-//    touching can be called touching when they are not: never a false separation;
-//  * separated distances are a real pair's distance (an upper bound) within 1e-12 s;
+//  * booleans decide by a certificate (the exact capsule and axis tests below, then a
+//    separating direction, a pair of points within the margin, or a simplex holding the
+//    origin; when GJK stalls undecided, EPA's lower bound must prove the separation): never a
+//    false separation, and a pair is called touching when it is not only within GJK's
+//    1e-12 s or where no bound could separate it (no such pair in the tests' gaps >= 1e-9);
+//  * separated distances are a real pair's distance (an upper bound), converged to 1e-12 s,
+//    with the normal of the best lower bound;
 //  * depths are an upper bound within kEpaTol s = 1e-11 s of the exact depth, and moving A by
-//    the depth along the normal separates it exactly (EPA's certificate).
+//    the depth along the normal separates it exactly (EPA's certificate);
+//  * next to touching (within 1e-6 s) a stalled GJK hands over to EPA's bound; the tests
+//    hold every nearly touching distance to 1e-8 (docs/collision.md has what was observed).
 #pragma once
 
 #include <algorithm>
