@@ -11,14 +11,14 @@ using namespace ece;
 
 namespace {
 
-std::string scene(const std::string& cylinder) {
+std::string sceneText(const std::string& cylinder) {
   return R"({"obstacles": [{"name": "post", "type": "cylinder", "center": [1, 0, 0.5])" + cylinder +
          "}]}";
 }
 
 std::string error(const std::string& cylinder) {
   try {
-    io::parseSceneText(scene(cylinder), "mem/scene.json");
+    io::parseSceneText(sceneText(cylinder), "mem/scene.json");
   } catch (const io::LoadError& e) {
     return e.what();
   }
@@ -29,7 +29,7 @@ std::string error(const std::string& cylinder) {
 
 TEST_CASE("a cylinder obstacle loads with its radius, half length and pose", "[io][cylinder]") {
   const scene::Scene s = io::parseSceneText(
-      scene(R"(, "radius": 0.1, "half_length": 0.5, "rpy": [1.5707963267948966, 0, 0])"),
+      sceneText(R"(, "radius": 0.1, "half_length": 0.5, "rpy": [1.5707963267948966, 0, 0])"),
       "mem/scene.json");
   REQUIRE(s.obstacles().size() == 1);
   const auto* c = std::get_if<geometry::Cylinder>(&s.obstacles()[0].shape);
