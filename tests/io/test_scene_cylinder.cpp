@@ -50,8 +50,13 @@ TEST_CASE("a cylinder obstacle loads with its radius, half length and pose", "[i
 }
 
 TEST_CASE("bad cylinder fields are LoadErrors naming the field", "[io][errors][cylinder]") {
-  CHECK_THAT(error(R"(, "radius": 0.1)"), Catch::Contains("/half_length"));
-  CHECK_THAT(error(R"(, "half_length": 0.1)"), Catch::Contains("/radius"));
+  // A missing field is named at its object's pointer.
+  CHECK_THAT(
+      error(R"(, "radius": 0.1)"),
+      Catch::Contains("/obstacles/0") && Catch::Contains("missing required field \"half_length\""));
+  CHECK_THAT(
+      error(R"(, "half_length": 0.1)"),
+      Catch::Contains("/obstacles/0") && Catch::Contains("missing required field \"radius\""));
   CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 0)"), Catch::Contains("/half_length"));
   CHECK_THAT(error(R"(, "radius": -0.1, "half_length": 0.2)"), Catch::Contains("/radius"));
   CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 1e9)"),
