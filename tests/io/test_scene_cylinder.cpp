@@ -1,6 +1,6 @@
-// The "cylinder" obstacle of scene files (issue 18): radius and half_length, bounded like every
-// size (io/detail/value_bounds.hpp), placed by centre and rpy; the scene's point clearance
-// (scene/detail/scene_impl.hpp) is the exact distance to it.
+// The "cylinder" obstacle of scene files (issue 18): radius and length (full, as a capsule's),
+// bounded like every size (io/detail/value_bounds.hpp), placed by centre and rpy; the scene's point
+// clearance (scene/detail/scene_impl.hpp) is the exact distance to it.
 #include <catch2/catch.hpp>
 #include <string>
 
@@ -29,7 +29,7 @@ std::string error(const std::string& cylinder) {
 
 TEST_CASE("a cylinder obstacle loads with its radius, half length and pose", "[io][cylinder]") {
   const scene::Scene s = io::parseSceneText(
-      sceneText(R"(, "radius": 0.1, "half_length": 0.5, "rpy": [1.5707963267948966, 0, 0])"),
+      sceneText(R"(, "radius": 0.1, "length": 1.0, "rpy": [1.5707963267948966, 0, 0])"),
       "mem/scene.json");
   REQUIRE(s.obstacles().size() == 1);
   const auto* c = std::get_if<geometry::Cylinder>(&s.obstacles()[0].shape);
@@ -51,20 +51,18 @@ TEST_CASE("a cylinder obstacle loads with its radius, half length and pose", "[i
 
 TEST_CASE("bad cylinder fields are LoadErrors naming the field", "[io][errors][cylinder]") {
   // A missing field is named at its object's pointer.
-  CHECK_THAT(
-      error(R"(, "radius": 0.1)"),
-      Catch::Contains("/obstacles/0") && Catch::Contains("missing required field \"half_length\""));
-  CHECK_THAT(
-      error(R"(, "half_length": 0.1)"),
-      Catch::Contains("/obstacles/0") && Catch::Contains("missing required field \"radius\""));
-  CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 0)"), Catch::Contains("/half_length"));
-  CHECK_THAT(error(R"(, "radius": -0.1, "half_length": 0.2)"), Catch::Contains("/radius"));
-  CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 1e9)"),
-             Catch::Contains("/half_length") && Catch::Contains("1000"));
-  CHECK_THAT(error(R"(, "radius": 1e-9, "half_length": 0.2)"),
+  CHECK_THAT(error(R"(, "radius": 0.1)"), Catch::Contains("/obstacles/0") &&
+                                              Catch::Contains("missing required field \"length\""));
+  CHECK_THAT(error(R"(, "length": 0.1)"), Catch::Contains("/obstacles/0") &&
+                                              Catch::Contains("missing required field \"radius\""));
+  CHECK_THAT(error(R"(, "radius": 0.1, "length": 0)"), Catch::Contains("/length"));
+  CHECK_THAT(error(R"(, "radius": -0.1, "length": 0.4)"), Catch::Contains("/radius"));
+  CHECK_THAT(error(R"(, "radius": 0.1, "length": 1e9)"),
+             Catch::Contains("/length") && Catch::Contains("1000"));
+  CHECK_THAT(error(R"(, "radius": 1e-9, "length": 0.4)"),
              Catch::Contains("/radius") && Catch::Contains("1e-06"));
-  // The capsule's full "length" is not a cylinder field: refused, not silently ignored.
-  CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 0.2, "length": 0.4)"),
-             Catch::Contains("length"));
-  CHECK_THAT(error(R"(, "radius": 0.1, "half_length": 0.2)"), Catch::Equals("no error"));
+  // The shape's half_length is not a file field: refused, not silently ignored.
+  CHECK_THAT(error(R"(, "radius": 0.1, "length": 0.4, "half_length": 0.2)"),
+             Catch::Contains("half_length"));
+  CHECK_THAT(error(R"(, "radius": 0.1, "length": 0.4)"), Catch::Equals("no error"));
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <variant>
 
 #include "ece/io/load_error.hpp"
 #include "ece/io/problem_io.hpp"
@@ -105,8 +106,12 @@ TEST_CASE("URDF errors name the file and the element") {
       "<link name=\"c\"><collision><geometry><cylinder radius=\"0.1\" length=\"0.2\"/></geometry>"
       "</collision></link><joint name=\"cj\" type=\"fixed\"><parent link=\"link2\"/>"
       "<child link=\"c\"/></joint>";
-  CHECK_THAT(errorOf(spec(write("cyl.urdf", chain(7, cyl)))),
-             Contains("cyl.urdf: link \"c\" <collision> 0: cylinders are not yet supported"));
+  const io::UrdfChain with_cyl = io::loadUrdfChain(spec(write("cyl.urdf", chain(7, cyl))));
+  REQUIRE(with_cyl.bodies().size() == 1);  // URDF's full length, the shape's half
+  const auto* y = std::get_if<ece::geometry::Cylinder>(&with_cyl.bodies()[0].shape);
+  REQUIRE(y != nullptr);
+  CHECK(y->radius == 0.1);
+  CHECK(y->half_length == 0.1);
   const std::string finger =
       "<link name=\"f\"/><joint name=\"fj\" type=\"revolute\"><parent link=\"link7\"/>"
       "<child link=\"f\"/><axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" "

@@ -83,10 +83,10 @@ geometry::Shape shapeFromUrdf(const Context& c, const std::string& link, std::si
       return geometry::Box{
           geometry::Vec3(size(d.x, "box size"), size(d.y, "box size"), size(d.z, "box size")) / 2};
     }
-    case urdf::Geometry::CYLINDER:
-      c.fail(where,
-             "cylinders are not yet supported by the collision core; give the link primitives "
-             "(sphere, box, capsule) in the problem's robot \"collision_overrides\"");
+    case urdf::Geometry::CYLINDER: {  // URDF's length is the full height along local z
+      const auto& y = static_cast<const urdf::Cylinder&>(g);
+      return geometry::Cylinder{size(y.radius, "radius"), 0.5 * size(y.length, "length")};
+    }
     case urdf::Geometry::MESH:
       c.fail(where, "is a mesh (" + static_cast<const urdf::Mesh&>(g).filename +
                         "); ece collides primitives only: give the link spheres, boxes or "

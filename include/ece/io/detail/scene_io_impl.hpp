@@ -62,10 +62,11 @@ inline scene::Obstacle parseObstacle(const Node& n) {
     o.shape =
         geometry::Capsule{sizeLength(r, r.positive()), 0.5 * worldLength(len, len.nonNegative())};
   } else if (type == "cylinder") {
-    // Half length as the shape stores it (a capsule's file size is its full "length").
-    n.allowOnly({"name", "type", "center", "rpy", "radius", "half_length"});
-    const Node r = n.child("radius"), hl = n.child("half_length");
-    o.shape = geometry::Cylinder{sizeLength(r, r.positive()), sizeLength(hl, hl.positive())};
+    // The full "length", as a capsule's and as URDF's <cylinder length>; the shape stores half.
+    n.allowOnly({"name", "type", "center", "rpy", "radius", "length"});
+    const Node r = n.child("radius"), len = n.child("length");
+    o.shape =
+        geometry::Cylinder{sizeLength(r, r.positive()), 0.5 * sizeLength(len, len.positive())};
   } else if (type == "halfspace") {
     n.allowOnly({"name", "type", "center", "rpy", "normal", "offset"});
     const Node nn = n.child("normal");

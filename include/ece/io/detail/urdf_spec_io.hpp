@@ -26,8 +26,8 @@ inline geometry::Pose parseOrigin(const Node& n) {
   return p;
 }
 
-/// One override primitive: {"name", "type": "sphere"|"box"|"capsule", sizes, "origin"}; sizes as
-/// in scene files (box "size" full edges, capsule "length" the full segment).
+/// One override primitive: {"name", "type": "sphere"|"box"|"capsule"|"cylinder", sizes,
+/// "origin"}; sizes as in scene files (box "size" full edges, capsule and cylinder "length" full).
 inline UrdfShape parseUrdfShape(const Node& n) {
   n.requireObject();
   UrdfShape s;
@@ -50,8 +50,15 @@ inline UrdfShape parseUrdfShape(const Node& n) {
     const Node r = n.child("radius"), len = n.child("length");
     s.shape =
         geometry::Capsule{sizeLength(r, r.positive()), 0.5 * worldLength(len, len.nonNegative())};
+  } else if (t == "cylinder") {
+    n.allowOnly({"name", "type", "origin", "radius", "length"});
+    const Node r = n.child("radius"), len = n.child("length");
+    s.shape =
+        geometry::Cylinder{sizeLength(r, r.positive()), 0.5 * sizeLength(len, len.positive())};
   } else {
-    type.failValue("unknown collision primitive (expected \"sphere\", \"box\" or \"capsule\")");
+    type.failValue(
+        "unknown collision primitive (expected \"sphere\", \"box\", \"capsule\" or "
+        "\"cylinder\")");
   }
   return s;
 }
