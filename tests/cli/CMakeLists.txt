@@ -35,7 +35,7 @@ ece_cli_expect(zero_time_budget 2 "--time-limit: expected a positive number of s
 ece_cli_expect(negative_time_budget 1[0-9][0-9] "--time-limit.*-1" plan ${P}/gripper_pomdp.json --time-limit -1)
 ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/missing_goal.json --trials 0)
 ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
-ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected check" fly)
+ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected campaign, check" fly)
 
 # Campaigns (docs/campaigns.md): a bad spec names the field; a SIGKILLed campaign resumes to the
 # results of an uninterrupted one (campaign_kill.sh).
