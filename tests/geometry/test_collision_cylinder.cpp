@@ -130,6 +130,52 @@ TEST_CASE("nearly touching cylinder pairs are classified by the sign of the gap"
   }
 }
 
+// A pose where GJK stalls 4.25e-8 above the distance (box corner against the cylinder's rim,
+// 1e-6 apart): D's support points near the normal are the far corners of the box's face, so
+// no new point lowers |v| beyond rounding. Found by the case above under clang; the
+// alternating projections that polish a stalled GJK (gjk.hpp) reach the pair. The reference
+// certifies sd >= g(n) for its best direction; ours must be a real pair's distance within
+// 1e-9 of it, with a normal that certifies it to 1e-9.
+TEST_CASE("a stalled GJK next to a box corner is polished to the distance",
+          "[geometry][cylinder]") {
+  const Box box{{0x1.07f3a50a2fec3p-2, 0x1.57fdbf7d71ca9p-2, 0x1.d9ff2a639ec07p-6}};
+  const Cylinder cyl{0x1.80896e5b26392p-2, 0x1.3570702c7a45ap-4};
+  const double xa[12] = {0x1.c08d5cb0c0003p-1,  0x1.7669fca3e4c68p-5,  -0x1.eb84712f4973dp-2,
+                         -0x1.79050d93c1fa8p-5, 0x1.466d8eaf86bdcp-2,  -0x1.9a84b369f32d2p-1,
+                         0x1.02ce0096aceb6p-1,  0x1.67fb2f3b62da3p-2,  -0x1.7270315862395p-2,
+                         -0x1.31135548b8fb4p-1, -0x1.6f1b21a7d064ap-1, 0x1.bfc84d24f10a4p-4};
+  const double xb[12] = {-0x1p+0,
+                         -0x1.1a62633145c07p-53,
+                         0.0,
+                         -0x1.6eb91e97daf04p-3,
+                         0x1.1a62633145c07p-53,
+                         -0x1p+0,
+                         0.0,
+                         0x1.23901d78ed10dp-2,
+                         0.0,
+                         0.0,
+                         0x1p+0,
+                         -0x1.1f1c1a1c8e53dp-2};
+  auto pose = [](const double* m) {
+    Pose X = Pose::Identity();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) X.matrix()(r, c) = m[4 * r + c];
+    return X;
+  };
+  const Pose Xa = pose(xa), Xb = pose(xb);
+  std::mt19937_64 rng(7);
+  const double best = ref::DirectionSearch(256).maximise(box, Xa, cyl, Xb, rng);
+  DistanceResult d;
+  distance(box, Xa, cyl, Xb, {}, d);
+  CHECK(best > 1e-6 - 1e-9);
+  CHECK(d.distance >= best);  // a real pair: an upper bound
+  CHECK(d.distance - best <= 1e-9);
+  CHECK(std::abs((d.point_on_a - d.point_on_b).norm() - d.distance) <= 1e-12);
+  CHECK(ref::g(box, Xa, cyl, Xb, d.normal) >= d.distance - 1e-9);
+  CHECK_FALSE(hits(box, Xa, cyl, Xb));
+  CHECK(hits(box, Xa, cyl, Xb, 2e-6));
+}
+
 // The features a cylinder meets in a planar scene, 1e-6 apart or 1e-6 deep, with the answer
 // known by hand: distance to kBand, boolean by sign, normal out of B.
 TEST_CASE("cylinder contact features at +-1e-6", "[geometry][cylinder]") {

@@ -242,4 +242,37 @@ inline GjkResult gjk(const ConvexCore& A, const ConvexCore& B, double sep, doubl
   return r;
 }
 
+/// Polishes a stalled GJK distance (upper - lower > tol) by alternating projections between
+/// the cores (Cheney & Goldstein, "Proximity maps for convex sets", 1959): from GJK's witness
+/// on B, project onto A, then back onto B; every pair is real, so |a - b| only improves the
+/// upper bound, and the direction a - b yields a lower bound through one support query.
+/// Why: next to touching GJK can stall far from the distance (4e-8 off at d = 1e-6, box
+/// corner against a cylinder rim) when D's support points near the normal are the far
+/// corners of a box face: no new point can lower |v| beyond rounding. The projections meet
+/// such a corner-rim pair in a few steps (three, there). Stops when |a - b| no longer drops
+/// by tol / 64 or after kProjectionSteps.
+inline constexpr int kProjectionSteps = 64;
+inline void polishByProjection(const ConvexCore& A, const ConvexCore& B, GjkResult& r, double tol) {
+  Vec3 pa = r.pa, pb = r.pb;
+  for (int k = 0; k < kProjectionSteps; ++k) {
+    const Vec3 qa = A.closestPoint(pb);
+    const Vec3 qb = B.closestPoint(qa);
+    const double d = (qa - qb).norm();
+    if (!(d < r.upper)) break;
+    const bool small_step = d > r.upper - tol / 64.0;
+    r.upper = d;
+    r.pa = pa = qa;
+    r.pb = pb = qb;
+    if (small_step) break;
+  }
+  const Vec3 v = r.pa - r.pb;
+  const double n = v.norm();
+  if (!(n > 0.0)) return;
+  const double along = v.dot(supportOfDifference(A, B, -v).w) / n;
+  if (along > r.lower) {
+    r.lower = along;
+    r.normal = v / n;
+  }
+}
+
 }  // namespace ece::geometry::detail

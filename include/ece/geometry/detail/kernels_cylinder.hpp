@@ -16,8 +16,10 @@
 //    with the normal of the best lower bound;
 //  * depths are an upper bound within kEpaTol s = 1e-11 s of the exact depth, and moving A by
 //    the depth along the normal separates it exactly (EPA's certificate);
-//  * next to touching (within 1e-6 s) a stalled GJK hands over to EPA's bound; the tests
-//    hold every nearly touching distance to 1e-8 (docs/collision.md has what was observed).
+//  * a stalled GJK (rounding next to touching) is first polished by alternating projections
+//    (gjk.hpp); if that does not certify it either, within 1e-6 s of touching EPA's bound
+//    takes over; the tests hold every nearly touching distance to 1e-8 (docs/collision.md
+//    has what was observed).
 #pragma once
 
 #include <algorithm>
@@ -103,9 +105,12 @@ inline bool coreOverlap(const A& a, const Pose& Xa, const B& b, const Pose& Xb, 
   const double reach = ca.extent() + cb.extent() + R;
   if ((ca.c - cb.c).squaredNorm() > reach * reach) return false;
   const double tol = coreTolerance(ca, cb, kGjkTol);
-  const GjkResult g = gjk(ca, cb, R, R, tol);
+  GjkResult g = gjk(ca, cb, R, R, tol);
   if (g.status != GjkStatus::kConverged || g.upper - g.lower <= tol)
     return g.status != GjkStatus::kSeparated;
+  polishByProjection(ca, cb, g, tol);  // may certify either way: a pair within R, or a bound
+  if (g.upper <= R) return true;
+  if (g.lower > R) return false;
   EpaPolytope P;
   EpaResult e;
   return !(epaBound(ca, cb, g, P, e) > R);  // separated only when certified
@@ -131,6 +136,9 @@ inline void coreDistance(const A& a, const Pose& Xa, const B& b, const Pose& Xb,
       e.pb = g.pb;
     }
   } else if (g.upper - g.lower > tol) {
+    polishByProjection(ca, cb, g, tol);
+  }
+  if (!use_epa && g.upper - g.lower > tol) {
     // GJK stalled undecided (rounding, next to touching or on a zigzag between a face and a
     // rim). EPA's bound -h_D(u) <= sd certifies a better normal when it beats GJK's. Within
     // 1e-6 s of touching (or through it) it is also the distance: there GJK's stalled upper

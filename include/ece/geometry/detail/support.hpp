@@ -5,9 +5,11 @@
 // a ball. The ball is kept out of the core (the kernels add its radius to distances and
 // depths, which is exact for a Minkowski sum with a ball and keeps GJK away from a smooth
 // sphere it would only approach asymptotically). So a cylinder is segment + disc, a capsule
-// core is a segment, a box is a box.
+// core is a segment, a box is a box. Each core also projects a point onto itself (closed
+// form), which gjk.hpp uses to polish a stalled distance.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "ece/geometry/shapes.hpp"
@@ -37,6 +39,26 @@ struct ConvexCore {
       }
     }
     return c + R * p;
+  }
+
+  /// The point of the core nearest p (p itself when inside). The cores built below are a box
+  /// (rc = 0, the segment lengthens its z extent) or a cylinder (h.x = h.y = 0), and both
+  /// have this closed form; a box swept by a disc would not.
+  Vec3 closestPoint(const Vec3& p) const {
+    Vec3 l = R.transpose() * (p - c);
+    const double ez = h.z() + hl;
+    if (rc > 0.0) {
+      const double rho = std::hypot(l.x(), l.y());
+      if (rho > rc) {
+        l.x() *= rc / rho;
+        l.y() *= rc / rho;
+      }
+      l.z() = std::clamp(l.z(), -ez, ez);
+    } else {
+      const Vec3 e(h.x(), h.y(), ez);
+      l = l.cwiseMax(-e).cwiseMin(e);
+    }
+    return c + R * l;
   }
 
   /// Radius of a ball about c that holds the core (scales the tolerances).
