@@ -6,6 +6,9 @@
 #
 #   scripts/slurm/ci_single_node.sh ECE [SPEC]      # SPEC defaults to data/campaigns/fig5_smoke.json
 #
+# Each wait is bounded: 60 s for the node, ECE_SLURM_CI_LIMIT seconds (default 180) for each of
+# the Slurm submission, the resubmission and the single-process run; fig5_smoke needs ~10 s.
+#
 # Needs root: it installs Debian's slurm-wlm if missing and runs slurmctld and slurmd (as root,
 # no systemd, auth/none, everything under one mktemp directory, on free ports). The daemons are
 # stopped by their PIDs on every exit. Exit status: 0 equal, 1 a mismatch or a failed job,
@@ -15,13 +18,15 @@ here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 t0=$(date +%s)
 say() { echo "slurm-ci [$(( $(date +%s) - t0 ))s] $*"; }
-die() { echo "slurm-ci: FAIL: $*" >&2; exit "${2:-1}"; }
+die() { echo "slurm-ci: FAIL: $1" >&2; exit "${2:-1}"; }  # die MESSAGE [STATUS]
+# The status for a step that exited with $1: a timeout stays 124, anything else is a failure.
+failed() { if [ "$1" -eq 124 ]; then echo 124; else echo 1; fi; }
 
 [ $# -ge 1 ] || die "usage: $0 ECE [SPEC]" 2
+[ -x "$1" ] || die "$1 is not an executable" 2
 ece=$(realpath "$1")
 spec=$(realpath "${2:-$repo/data/campaigns/fig5_smoke.json}")
-shards=4
-[ -x "$ece" ] || die "$ece is not an executable" 2
+shards=4 limit=${ECE_SLURM_CI_LIMIT:-180}
 # Not root: slurmd could not start jobs as their users and apt could not install; fail now
 # instead of hanging on a node that never comes up.
 [ "$(id -u)" -eq 0 ] || die "must run as root (slurmd runs the jobs; apt-get installs slurm-wlm)" 2
@@ -44,7 +49,9 @@ stop() {
   if [ -n "$ctld_pid" ] && kill -0 "$ctld_pid" 2>/dev/null; then
     jobs_left=$(squeue -h -o %A 2>/dev/null | sort -u)
     # shellcheck disable=SC2086  # one word per job id
-    [ -n "$jobs_left" ] && scancel $jobs_left && sleep 2
+    [ -n "$jobs_left" ] && scancel $jobs_left
+    # Until the queue is empty: a job's slurmstepd reports its end to slurmd before it exits.
+    for _ in $(seq 1 20); do [ -z "$(squeue -h -o %A 2>/dev/null)" ] && break; sleep 0.5; done
   fi
   for pid in $slurmd_pid $ctld_pid; do
     kill -TERM "$pid" 2>/dev/null
@@ -138,18 +145,27 @@ say "node ece-ci idle: $(sinfo -h -o '%P %D node(s) %c CPUs %T')"
 
 # The campaign as Slurm runs it: 4 array tasks (2 at a time on 2 CPUs) and the report job.
 say "submitting $(basename "$spec") as a $shards-task array + report job"
-timeout 240 bash "$here/submit.sh" "$spec" "$tmp/run" --shards "$shards" --cpus 1 --ece "$ece" \
-  --wait || die "the Slurm jobs failed or timed out (exit $?)"
+timeout "$limit" bash "$here/submit.sh" "$spec" "$tmp/run" --shards "$shards" --cpus 1 --ece "$ece" \
+  --wait || { rc=$?; die "the Slurm jobs failed or timed out (exit $rc)" "$(failed $rc)"; }
 say "report job done"
 for k in $(seq 0 $((shards - 1))); do
   [ -s "$tmp/run/results/results-$k-of-$shards.jsonl" ] || die "shard $k wrote no results"
 done
 ls "$tmp/run/logs"/array-*_*.out >/dev/null 2>&1 || die "no array task logs"
 
+# Resuming is resubmitting the same command: every shard finds its runs done and runs none.
+say "resubmitting the same command (resume: nothing left to run)"
+timeout "$limit" bash "$here/submit.sh" "$spec" "$tmp/run" --shards "$shards" --cpus 1 --ece "$ece" \
+  --wait >"$tmp/resubmit.out" || { rc=$?; die "the resubmitted jobs failed or timed out (exit $rc)" "$(failed $rc)"; }
+again=$(sed -nE 's/.*array job ([0-9]+).*/\1/p' "$tmp/resubmit.out")
+idle=$(cat "$tmp/run/logs/array-${again}"_*.out | grep -cE '^ran +0$' || true)
+[ "$idle" -eq "$shards" ] || die "on resubmission $idle of $shards shards ran nothing"
+say "resubmitted array $again: $idle of $shards shards skipped all their runs"
+
 # The same spec in one process, one run at a time: the reference.
 say "single-process run of the same spec"
-timeout 240 "$ece" campaign run "$spec" -o "$tmp/single/results" >"$tmp/single.out" 2>&1 ||
-  die "single-process run failed: $(tail -n 5 "$tmp/single.out")"
+timeout "$limit" "$ece" campaign run "$spec" -o "$tmp/single/results" >"$tmp/single.out" 2>&1 ||
+  { rc=$?; die "single-process run failed (exit $rc): $(tail -n 5 "$tmp/single.out")" "$(failed $rc)"; }
 "$ece" campaign report "$tmp/single/results" -o "$tmp/single/report" >/dev/null ||
   die "single-process report failed"
 

@@ -87,6 +87,13 @@ report_job=$(sbatch "${common[@]}" "${report_opts[@]}" \
 status=$?
 set -e
 report_job=${report_job%%;*}
+# sbatch --wait exits 0 for a job cancelled before it started (a shard failed, so afterok can
+# never hold): a report job that ran has its log, one that did not has none.
+if [ "$wait" -eq 1 ] && [ "$status" -eq 0 ] && [ ! -e "$outdir/logs/report-$report_job.out" ]; then
+  echo "submit.sh: report job $report_job never ran: a shard failed (see $outdir/logs/array-${array_job}_*.out);" \
+    "resubmit this command to resume" >&2
+  status=1
+fi
 echo "report job ${report_job:-?} (afterok:$array_job) -> $outdir/report"
 echo "logs in $outdir/logs; squeue -j $array_job,${report_job:-?} shows them queued"
 exit "$status"
