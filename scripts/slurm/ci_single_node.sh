@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CI: a real single-node Slurm cluster runs the smoke campaign as a 4-task job array plus the
 # dependent report job (scripts/slurm/submit.sh), and the merged report must equal a run of the
-# same spec in one process, in every field but the timings, the host and the commit-independent
-# bookkeeping (docs/slurm.md).
+# same spec in one process in every field but those that measure the machine: planner and wall
+# time, host, the finishing timestamp (docs/slurm.md). A resubmission must then run nothing.
 #
 #   scripts/slurm/ci_single_node.sh ECE [SPEC]      # SPEC defaults to data/campaigns/fig5_smoke.json
 #
@@ -27,8 +27,8 @@ failed() { if [ "$1" -eq 124 ]; then echo 124; else echo 1; fi; }
 ece=$(realpath "$1")
 spec=$(realpath "${2:-$repo/data/campaigns/fig5_smoke.json}")
 shards=4 limit=${ECE_SLURM_CI_LIMIT:-180}
-# Not root: slurmd could not start jobs as their users and apt could not install; fail now
-# instead of hanging on a node that never comes up.
+# Not root: apt could not install, and a slurmd that is not root cannot start the jobs; fail now
+# instead of waiting for a node that never comes up.
 [ "$(id -u)" -eq 0 ] || die "must run as root (slurmd runs the jobs; apt-get installs slurm-wlm)" 2
 command -v python3 >/dev/null || die "python3 is needed for the comparison" 2
 
@@ -40,7 +40,7 @@ if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null || ! comm
 fi
 say "$(slurmctld -V) on $(nproc) CPUs"
 
-tmp=$(mktemp -d /tmp/ece-slurm-ci.XXXXXX)
+tmp=$(mktemp -d -t ece-slurm-ci.XXXXXX)  # $TMPDIR or /tmp
 ctld_pid='' slurmd_pid=''
 stop() {
   status=$?
@@ -143,15 +143,17 @@ done
 [ "$state" = idle ] || die "node not idle after 60 s (state '${state:-none}')" 124
 say "node ece-ci idle: $(sinfo -h -o '%P %D node(s) %c CPUs %T')"
 
-# The campaign as Slurm runs it: 4 array tasks (2 at a time on 2 CPUs) and the report job.
+# The campaign as Slurm runs it: 4 array tasks of one CPU (as many at once as the node has CPUs)
+# and the report job.
 say "submitting $(basename "$spec") as a $shards-task array + report job"
 timeout "$limit" bash "$here/submit.sh" "$spec" "$tmp/run" --shards "$shards" --cpus 1 --ece "$ece" \
   --wait || { rc=$?; die "the Slurm jobs failed or timed out (exit $rc)" "$(failed $rc)"; }
-say "report job done"
 for k in $(seq 0 $((shards - 1))); do
   [ -s "$tmp/run/results/results-$k-of-$shards.jsonl" ] || die "shard $k wrote no results"
 done
 ls "$tmp/run/logs"/array-*_*.out >/dev/null 2>&1 || die "no array task logs"
+split=$(for k in $(seq 0 $((shards - 1))); do wc -l <"$tmp/run/results/results-$k-of-$shards.jsonl"; done | paste -sd+)
+say "report job done; the $shards array tasks recorded $split runs"
 
 # Resuming is resubmitting the same command: every shard finds its runs done and runs none.
 say "resubmitting the same command (resume: nothing left to run)"
@@ -181,7 +183,7 @@ def load(path):
     runs = [{k: v for k, v in r.items() if k not in VOLATILE} for r in doc["results"]]
     return doc, runs
 (a, ra), (b, rb) = load(sys.argv[1]), load(sys.argv[2])
-bad = []
+bad = [] if ra else ["no result lines"]
 for field in ("campaign", "fingerprint", "runs_recorded", "runs_expected"):
     if a.get(field) != b.get(field):
         bad.append(f"{field}: {a.get(field)!r} != {b.get(field)!r}")

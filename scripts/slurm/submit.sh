@@ -95,5 +95,9 @@ if [ "$wait" -eq 1 ] && [ "$status" -eq 0 ] && [ ! -e "$outdir/logs/report-$repo
   status=1
 fi
 echo "report job ${report_job:-?} (afterok:$array_job) -> $outdir/report"
-echo "logs in $outdir/logs; squeue -j $array_job,${report_job:-?} shows them queued"
+if [ "$wait" -eq 1 ]; then
+  echo "logs in $outdir/logs"
+else
+  echo "logs in $outdir/logs; squeue -j $array_job,${report_job:-?} shows them queued"
+fi
 exit "$status"
