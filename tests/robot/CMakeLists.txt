@@ -1,3 +1,3 @@
 ece_add_test(robot_kinematics test_kinematics.cpp)
 ece_add_test(robot_collision_model test_collision_model.cpp)
-ece_add_test(robot_urdf test_urdf_robot.cpp test_urdf_errors.cpp)
+ece_add_test(robot_urdf test_urdf_robot.cpp test_urdf_errors.cpp test_panda.cpp)

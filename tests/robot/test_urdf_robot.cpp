@@ -174,13 +174,13 @@ TEST_CASE("the Panda URDF: published limits, flange at (0.088, 0, 0.926) pointin
   io::UrdfRobotSpec s;
   s.file = kData + "/robots/panda.urdf";
   s.tool = "panda_link8";
-  s.sensors = {"tool"};
+  s.sensors = {"peg_tip"};
   const io::UrdfChain panda = io::loadUrdfChain(s);
   CHECK(panda.name() == "panda");
   CHECK(panda.lowerLimits()[3] == -3.0718);
   CHECK(panda.upperLimits()[5] == 3.7525);
-  REQUIRE(panda.bodies().size() == 1);
-  CHECK(panda.bodies()[0].is_sensor);
+  REQUIRE(panda.bodies().size() == 12);  // the collision model: tests/robot/test_panda.cpp
+  CHECK(panda.bodies().back().is_sensor);
   const geometry::Pose F = panda.toolPose(io::UrdfChain::Configuration::Zero());
   CHECK((F.translation() - geometry::Vec3(0.088, 0, 0.926)).norm() < 1e-12);
   CHECK((F.linear().col(2) - geometry::Vec3(0, 0, -1)).norm() < 1e-12);
