@@ -78,6 +78,14 @@ foreach(planner cerrt concerrt)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/same_plan.cmake)
   set_tests_properties(cli:urdf_same_plan_${planner} PROPERTIES TIMEOUT 300)
 endforeach()
+# The second arm (docs/robots.md, "A second arm"): the Panda's peg-in-slot problem loads with a
+# free start, CERRT solves it within a fixed iteration budget and the plan executes (panda_peg.cmake).
+ece_cli_expect(panda_peg_check 0 "robot +urdf: 7 dof, 12 bodies, sensors: peg_tip.*start .*: valid, free" check ${P}/panda_peg.json)
+add_test(NAME cli:panda_peg_plan_execute
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ece_cli> -DP=${P} -DPLANNER=cerrt -DSEED=5
+                 -DITERATIONS=300 -DTRIALS=200 -DMIN_RATE=0.9
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/panda_peg -P ${CMAKE_CURRENT_SOURCE_DIR}/panda_peg.cmake)
+set_tests_properties(cli:panda_peg_plan_execute PROPERTIES TIMEOUT 300)
 
 # The bounded reader (ece/io/bounded_read.hpp): 100 000 nested arrays once overflowed the
 # parser's stack (SIGSEGV), and a scene naming an endless device was read until memory ran out.

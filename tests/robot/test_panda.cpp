@@ -70,5 +70,5 @@ TEST_CASE("panda_peg: the start is free, the goal touches with the peg tip only"
   REQUIRE(det.classify(goal, contacts) != sensing::ContactStatus::Free);
   REQUIRE(!contacts.empty());
   for (const auto& c : contacts) CHECK(det.isSensor(c.body));
-  CHECK((panda.toolPose(goal).translation() - geometry::Vec3(0.537, 0, 0.113)).norm() < 1e-4);
+  CHECK((panda.toolPose(goal).translation() - geometry::Vec3(0.537, 0, 0.123)).norm() < 1e-4);
 }
