@@ -81,8 +81,9 @@ if(ECE_FUZZ)
 endif()
 
 # ---------------------------------------------------------------------------
-# Install and export: find_package(ece) -> ece::ece (header-only), ece::core and ece::app (compiled)
-install(TARGETS ece ece_core ece_app EXPORT eceTargets
+# Install and export: find_package(ece) -> ece::ece (header-only), ece::core, ece::app and ece::viz
+# (compiled)
+install(TARGETS ece ece_core ece_app ece_viz EXPORT eceTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT eceTargets NAMESPACE ece:: DESTINATION ${CMAKE_INSTALL_DATADIR}/ece/cmake)

@@ -2,7 +2,7 @@
 //
 //   ece campaign list SPEC                       # the expanded runs: index, key, seed
 //   ece campaign run SPEC -o DIR [--shard K/N] [--jobs J]
-//   ece campaign report DIR... -o OUT            # summary.md, report.json, OMPL logs
+//   ece campaign report DIR... -o OUT            # summary.md, report.json, OMPL logs, SVG plots
 //
 // `run` appends one JSON line per finished run to DIR/results-K-of-N.jsonl and skips runs any
 // results file of DIR already holds, so re-running resumes. Progress (runs done, failures, ETA)
@@ -13,11 +13,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command.hpp"
 #include "ece/app/campaign.hpp"
 #include "ece/app/campaign_report.hpp"
+#include "ece/viz/campaign_plots.hpp"
 
 namespace {
 
@@ -67,7 +69,9 @@ void run(const CampaignArgs& a) {
 
 void report(const CampaignArgs& a) {
   const auto merged = ece::app::mergeResults(a.dirs);
-  const auto files = ece::app::writeReport(merged, a.out);
+  auto files = ece::app::writeReport(merged, a.out);
+  for (auto& f : ece::viz::writeCampaignPlots(merged, ece::app::reportCells(merged), a.out))
+    files.push_back(std::move(f));
   std::cout << "campaign   " << merged.spec.name << "\nruns       " << merged.lines.size() << " of "
             << merged.expected << " recorded\n";
   for (const auto& f : files) std::cout << "wrote      " << f << "\n";
@@ -98,7 +102,8 @@ const ece::cli::Register reg{
       rn->add_option("--shard", a->shard, "K/N: every N-th run from run K (0 <= K < N)");
       rn->add_option("--jobs", a->jobs, "runs at once")->check(CLI::Range(1, 256));
       rn->callback([a] { guarded(run, *a); });
-      auto* rp = sub->add_subcommand("report", "Merge shards: tables, report.json, OMPL logs");
+      auto* rp =
+          sub->add_subcommand("report", "Merge shards: tables, report.json, OMPL logs, SVG plots");
       rp->add_option("dirs", a->dirs, "results directories (shards of one spec)")->required();
       rp->add_option("-o,--out", a->out, "report directory")->required();
       rp->callback([a] { guarded(report, *a); });

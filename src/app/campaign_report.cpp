@@ -113,6 +113,7 @@ std::vector<ReportCell> reportCells(const MergedResults& m) {
     }
     row->times.push_back(l.value("time", 0.0));
     row->p_pi.push_back(l.value("p_pi", 0.0));
+    row->p_success.push_back(solvedLine(l) ? l.value("p_pi", 0.0) : 0.0);
     if (solvedLine(l)) ++row->solved;
     if (l.contains("execution")) {
       row->executions += l["execution"].value("trials", 0);

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # `ece campaign report` merges the shards of one spec (refusing a run recorded twice and another
-# spec's directory) into summary.md, report.json and OMPL benchmark logs; when OMPL's
-# ompl_benchmark_statistics is installed, the logs load into its database with every run.
+# spec's directory) into summary.md, report.json, OMPL benchmark logs and SVG plots; when OMPL's
+# ompl_benchmark_statistics is installed, the logs load into its database with every run. The
+# plots (time.svg, success.svg with a σ grid) are well-formed, hold a series per planner with a
+# point per cell (check_plots.py) and are the same bytes when the report is written again.
 # Usage: campaign_report.sh ECE PROBLEMS WORKDIR
 set -u
 ece=$1 problems=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 cat >spec.json <<JSON
@@ -20,6 +23,26 @@ grep -q "runs       8 of 8 recorded" report.out || fail "not 8 of 8 runs: $(cat 
 grep -q "^| cerrt | 2 | " report/summary.md || fail "no cerrt row in summary.md"
 [ "$(ls report/*.log | wc -l)" -eq 2 ] || fail "expected one OMPL log per grid cell (2)"
 grep -q "^sigma_motion STRING = \[0.1,0.1\]$" report/gripper_pomdp-0.log || fail "no grid property"
+if command -v python3 >/dev/null; then
+  python3 "$here/check_plots.py" report cerrt,rrt success || fail "plots (above)"
+else
+  echo "python3 not installed: the plot check was skipped"
+fi
+"$ece" campaign report shard1 shard0 -o report2 >/dev/null 2>&1 || fail "second report failed"
+for f in time.svg success.svg summary.md report.json; do
+  cmp -s "report/$f" "report2/$f" || fail "$f differs between two reports of the same results"
+done
+# Without a grid: a time plot with one panel per problem, no success plot.
+cat >flat.json <<JSON
+{"campaign": "flat_test", "problems": ["$problems/gripper_pomdp.json", "$problems/gripper_maze.json"],
+ "planners": ["cerrt", "cet", "ceet"], "budget": {"max_iterations": 200}}
+JSON
+"$ece" campaign run flat.json -o flat --jobs 2 >/dev/null 2>&1 || fail "flat campaign failed"
+"$ece" campaign report flat -o flat_report >flat.out 2>&1 || fail "flat report failed: $(cat flat.out)"
+grep -q "wrote      flat_report/time.svg" flat.out || fail "no time.svg in: $(cat flat.out)"
+if command -v python3 >/dev/null; then
+  python3 "$here/check_plots.py" flat_report cerrt,cet,ceet nosuccess || fail "flat plots (above)"
+fi
 cp -r shard0 again
 "$ece" campaign report shard0 again -o x >dup.out 2>&1 && fail "a run recorded twice was accepted"
 grep -q "is recorded twice" dup.out || fail "no duplicate message: $(cat dup.out)"

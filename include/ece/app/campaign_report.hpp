@@ -33,6 +33,9 @@ struct CellRow {
   std::string planner;
   int runs = 0, solved = 0, errors = 0;
   std::vector<double> times, p_pi;
+  /// Per run without error: P(π) when solved, else 0; their mean is the paper's P_success =
+  /// P(π) · N_succ / N (§8).
+  std::vector<double> p_success;
   int executions = 0, successes = 0;  ///< pooled over the solved runs
   std::vector<const Json*> lines;
 };
