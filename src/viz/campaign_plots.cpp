@@ -38,7 +38,10 @@ std::string shortLabel(const Json& v) {
   const double s = scalarOf(v);
   if (std::isfinite(s)) return tickLabel(s);
   std::string t = v.dump();
-  return t.size() > 14 ? t.substr(0, 13) + "…" : t;
+  if (t.size() <= 14) return t;
+  std::size_t n = 13;
+  while (n > 0 && (static_cast<unsigned char>(t[n]) & 0xC0) == 0x80) --n;  // a UTF-8 boundary
+  return t.substr(0, n) + "…";
 }
 
 /// An axis name from its pointer: "sigma_motion" → "σ_motion", "(max over joints)" for vectors.

@@ -92,8 +92,8 @@ std::string escape(const std::string& s) {
       case '"':
         r += "&quot;";
         break;
-      default:
-        r += ch;
+      default:  // XML 1.0 has no control characters but tab and newline
+        r += (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n') ? '?' : ch;
     }
   }
   return r;
