@@ -6,7 +6,7 @@
 #   bash scripts/reproduce.sh [smoke|quick|paper] [-o DIR] [--jobs J]
 #
 #   smoke  CI: iteration budgets, deterministic, about a minute on 2 cores
-#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: under an hour on 2 cores
+#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: 28 min with --jobs 2 on 2 cores
 #   paper  the paper's budgets (500 min per 2-DOF run, 50 min per 7-DOF run, 20 seeds): weeks on
 #          one machine; run the specs' shards on a cluster instead (`ece campaign run --shard`)
 #
