@@ -49,11 +49,16 @@ add_test(NAME cli:campaign_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_report.sh $<TARGET_FILE:ece_cli> ${P}
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_report)
 set_tests_properties(cli:campaign_report PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_report")
-# scripts/reproduce.sh smoke: both bundled smoke campaigns, reported with their plots.
-add_test(NAME cli:reproduce_smoke
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_smoke.sh $<TARGET_FILE:ece_cli>
-                 ${CMAKE_CURRENT_BINARY_DIR}/reproduce_smoke)
-set_tests_properties(cli:reproduce_smoke PROPERTIES TIMEOUT 900 COST 60 PASS_REGULAR_EXPRESSION "PASS: reproduce_smoke")
+# scripts/reproduce.sh smoke: both bundled smoke campaigns, reported with their plots. Release
+# only: it is 63 planner runs (53 s with --jobs 2 in Release, several times that under ASan),
+# and the code it drives is the one campaign_kill and campaign_report run in the sanitizer build.
+if(NOT ECE_SANITIZE)
+  add_test(NAME cli:reproduce_smoke
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_smoke.sh $<TARGET_FILE:ece_cli>
+                   ${CMAKE_CURRENT_BINARY_DIR}/reproduce_smoke)
+  set_tests_properties(cli:reproduce_smoke PROPERTIES TIMEOUT 900 COST 60
+                       PASS_REGULAR_EXPRESSION "PASS: reproduce_smoke")
+endif()
 
 # Values of the right type that cannot be meant (io/detail/value_bounds.hpp, problem_bounds.hpp;
 # docs/problem-format.md "Plausible values"): refused at load with the field and the bound,
