@@ -39,7 +39,7 @@ namespace ece::geometry::detail {
 /// Signed distance from q (cylinder frame) to a cylinder of radius r and half length h, with
 /// the closest boundary point and the outward unit normal there (nearest face when inside).
 inline double pointCylinderSigned(const Vec3& q, double r, double h, Vec3& on, Vec3& n) {
-  const double rho = std::hypot(q.x(), q.y());
+  const double rho = std::sqrt(q.x() * q.x() + q.y() * q.y());
   // Radial unit vector; a point on the axis takes +x (every radial way out is as short).
   const double ux = rho > 0.0 ? q.x() / rho : 1.0, uy = rho > 0.0 ? q.y() / rho : 0.0;
   const double dr = rho - r, dz = std::abs(q.z()) - h;
@@ -64,7 +64,7 @@ inline double pointCylinderSigned(const Vec3& q, double r, double h, Vec3& on, V
 
 inline bool overlap(const Sphere& a, const Pose& Xa, const Cylinder& b, const Pose& Xb, double m) {
   const Vec3 q = Xb.linear().transpose() * (Xa.translation() - Xb.translation());
-  const double er = std::max(std::hypot(q.x(), q.y()) - b.radius, 0.0);
+  const double er = std::max(std::sqrt(q.x() * q.x() + q.y() * q.y()) - b.radius, 0.0);
   const double ez = std::max(std::abs(q.z()) - b.half_length, 0.0);
   const double r = a.radius + m;
   return r >= 0.0 && er * er + ez * ez <= r * r;
@@ -175,6 +175,12 @@ inline Capsule outerCapsule(const Cylinder& c) {
   return Capsule{c.radius, c.half_length};
 }
 
+/// Radius of the ball about the centre that holds the cylinder (sqrt, not std::hypot: hypot's
+/// overflow care costs more than the whole bounding test).
+inline double ballRadius(const Cylinder& c) {
+  return std::sqrt(c.radius * c.radius + c.half_length * c.half_length);
+}
+
 /// Half extent of a cylinder (axis z, unit) along unit n: its support about the centre.
 inline double cylinderReach(const Cylinder& c, const Vec3& z, const Vec3& n) {
   const double zn = z.dot(n);
@@ -182,17 +188,24 @@ inline double cylinderReach(const Cylinder& c, const Vec3& z, const Vec3& n) {
 }
 
 // ---- cylinder - box ----
+// Every test below is a certificate, so their order changes only the cost: cheapest first
+// (bounding balls, then SAT on the box's faces and the cylinder's axis, a few ns), then the
+// inner capsule (about 20 ns, most hits), then the outer capsule (an exact segment-box
+// distance, about 70 ns). On the bench's mix this order takes 114 ns a query against 181 ns
+// with the outer capsule first, with the same answers.
 inline bool overlap(const Cylinder& a, const Pose& Xa, const Box& b, const Pose& Xb, double m) {
-  if (!overlap(outerCapsule(a), Xa, b, Xb, m)) return false;
-  // SAT on the box's faces and the cylinder's axis (the flat caps the capsule rounds off).
+  const Vec3 d = Xa.translation() - Xb.translation();
+  const double reach = ballRadius(a) + b.half_extents.norm() + m;
+  if (d.squaredNorm() > reach * reach) return false;
   const Mat3& Rb = Xb.linear();
-  const Vec3 t = Rb.transpose() * (Xa.translation() - Xb.translation());
+  const Vec3 t = Rb.transpose() * d;
   const Vec3 z = Rb.transpose() * Xa.linear().col(2);  // box frame
   const Vec3& h = b.half_extents;
   for (int i = 0; i < 3; ++i)
     if (std::abs(t[i]) > h[i] + cylinderReach(a, z, Vec3::Unit(i)) + m) return false;
   if (std::abs(t.dot(z)) > a.half_length + h.dot(z.cwiseAbs()) + m) return false;
   if (overlap(innerCapsule(a), Xa, b, Xb, m)) return true;
+  if (!overlap(outerCapsule(a), Xa, b, Xb, m)) return false;
   return coreOverlap(a, Xa, b, Xb, m);
 }
 inline void signedDistance(const Cylinder& a, const Pose& Xa, const Box& b, const Pose& Xb,
@@ -203,6 +216,10 @@ inline void signedDistance(const Cylinder& a, const Pose& Xa, const Box& b, cons
 // ---- cylinder - cylinder ----
 inline bool overlap(const Cylinder& a, const Pose& Xa, const Cylinder& b, const Pose& Xb,
                     double m) {
+  // Bounding balls first: a few ns, and they end most separated pairs before the axes' closest
+  // points are computed.
+  const double reach = ballRadius(a) + ballRadius(b) + m;
+  if ((Xa.translation() - Xb.translation()).squaredNorm() > reach * reach) return false;
   Vec3 ca, cb, da, db;  // closest points of the two axes
   capsuleCore(outerCapsule(a), Xa, outerCapsule(b), Xb, ca, cb, da, db);
   if (!ballBallOverlap(ca, a.radius, cb, b.radius, m)) return false;  // outer capsules apart
@@ -215,7 +232,7 @@ inline bool overlap(const Cylinder& a, const Pose& Xa, const Cylinder& b, const 
   // Either axis's closest point inside the other cylinder: overlapping.
   auto inside = [m](const Cylinder& c, const Pose& X, const Vec3& p) {
     const Vec3 q = X.linear().transpose() * (p - X.translation());
-    const double er = std::max(std::hypot(q.x(), q.y()) - c.radius, 0.0);
+    const double er = std::max(std::sqrt(q.x() * q.x() + q.y() * q.y()) - c.radius, 0.0);
     const double ez = std::max(std::abs(q.z()) - c.half_length, 0.0);
     return er * er + ez * ez <= m * m;
   };
