@@ -10,6 +10,7 @@
 #include "ece/stats/mean_interval.hpp"
 #include "ece/stats/wilson.hpp"
 #include "ece/viz/chart.hpp"
+#include "ece/viz/xml.hpp"
 
 namespace ece::viz {
 
@@ -77,7 +78,8 @@ std::string pointLabel(const app::MergedResults& m, const app::ReportCell& c, in
 }
 
 std::string seriesAttrs(const std::string& panel, const std::string& planner) {
-  return "class=\"series\" data-panel=\"" + panel + "\" data-planner=\"" + escape(planner) + "\"";
+  return "class=\"series\" data-panel=\"" + panel + "\" data-planner=\"" + xmlEscape(planner) +
+         "\"";
 }
 
 /// Time axis for one problem: the decades around every mean and interval end, a lower end

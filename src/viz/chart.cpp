@@ -1,5 +1,6 @@
 // Small statistical charts in pixel space (ece/viz/chart.hpp).
 #include "ece/viz/chart.hpp"
+#include "ece/viz/xml.hpp"
 
 #include <algorithm>
 #include <array>
@@ -76,29 +77,6 @@ std::string tickLabel(double v) {
   return buf;
 }
 
-std::string escape(const std::string& s) {
-  std::string r;
-  for (char ch : s) {
-    switch (ch) {
-      case '<':
-        r += "&lt;";
-        break;
-      case '>':
-        r += "&gt;";
-        break;
-      case '&':
-        r += "&amp;";
-        break;
-      case '"':
-        r += "&quot;";
-        break;
-      default:  // XML 1.0 has no control characters but tab and newline
-        r += (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n') ? '?' : ch;
-    }
-  }
-  return r;
-}
-
 SeriesStyle seriesStyle(std::size_t index, const std::string& name) {
   static const std::array<const char*, 7> colors = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
                                                     "#CC79A7", "#56B4E9", "#000000"};
@@ -130,7 +108,7 @@ void Svg::label(double x, double y, const std::string& t, const std::string& anc
   if (anchor != "start") text += " text-anchor=\"" + anchor + "\"";
   if (size != 11.0) text += " font-size=\"" + num(size) + "\"";
   if (!extra.empty()) text.append(" ").append(extra);
-  text.append(">").append(escape(t)).append("</text>\n");
+  text.append(">").append(xmlEscape(t)).append("</text>\n");
 }
 
 void Svg::open(const std::string& attributes) {

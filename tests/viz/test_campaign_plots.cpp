@@ -6,6 +6,7 @@
 
 #include "ece/viz/campaign_plots.hpp"
 #include "ece/viz/chart.hpp"
+#include "ece/viz/xml.hpp"
 
 namespace ea = ece::app;
 namespace ch = ece::viz::chart;
@@ -69,7 +70,7 @@ TEST_CASE("chart: log and linear scales round out to ticks and clamp") {
   CHECK(li.unit(std::nan("")) == 0.0);
   CHECK(lg.unit(0.0) == 0.0);                 // a time of 0 on a log axis sits at its lower end
   CHECK(ch::linearScale(1.0, 1.0).hi > 1.0);  // degenerate ranges still have a width
-  CHECK(ch::escape("a<b&\"c\">") == "a&lt;b&amp;&quot;c&quot;&gt;");
+  CHECK(ece::viz::xmlEscape("a<b&\"c\">") == "a&lt;b&amp;&quot;c&quot;&gt;");
 }
 
 TEST_CASE("campaign plots: a series per planner, a point per cell, the same bytes twice") {
@@ -140,5 +141,5 @@ TEST_CASE("campaign plots: errors, gaps and odd names are drawn without a crash"
 }
 
 TEST_CASE("chart: escaped text is XML: markup and control characters replaced") {
-  CHECK(ch::escape(std::string("a\x01") + "b\tc") == "a?b\tc");
+  CHECK(ece::viz::xmlEscape(std::string("a\x01") + "b\tc") == "a?b\tc");
 }

@@ -35,7 +35,6 @@ Scale logScale(double lo, double hi);
 
 std::string num(double v);        ///< a pixel coordinate: "%.1f"
 std::string tickLabel(double v);  ///< "%g" with at most 4 significant digits
-std::string escape(const std::string& s);
 
 /// The look of one series: colour (Okabe–Ito, no yellow), marker shape, dashed line.
 struct SeriesStyle {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "ece/geometry/shapes.hpp"
+#include "ece/viz/xml.hpp"
 
 namespace ece::viz {
 
@@ -161,7 +162,7 @@ class Canvas {
                   const std::string& color = "#222") {
     std::ostringstream o;
     o << "<text x=\"" << num(p.x()) << "\" y=\"" << num(p.y()) << "\" font-size=\"" << num(size_px)
-      << "\" font-family=\"sans-serif\" fill=\"" << color << "\">" << escape(t) << "</text>";
+      << "\" font-family=\"sans-serif\" fill=\"" << color << "\">" << xmlEscape(t) << "</text>";
     body_.push_back(o.str());
   }
   /// Text at a pixel position with an SVG text-anchor ("start", "middle" or "end").
@@ -170,7 +171,7 @@ class Canvas {
     std::ostringstream o;
     o << "<text x=\"" << num(p.x()) << "\" y=\"" << num(p.y()) << "\" font-size=\"" << num(size_px)
       << "\" font-family=\"sans-serif\" text-anchor=\"" << anchor << "\" fill=\"" << color << "\">"
-      << escape(t) << "</text>";
+      << xmlEscape(t) << "</text>";
     body_.push_back(o.str());
   }
   /// Raw SVG element, in pixel coordinates.
@@ -183,7 +184,7 @@ class Canvas {
     o << "<rect x=\"0\" y=\"0\" width=\"" << num(width_) << "\" height=\"" << num(height_)
       << "\" fill=\"white\" stroke=\"#999\"/>";
     o << "<text x=\"" << num(margin_) << "\" y=\"14\" font-size=\"12\" font-family=\"sans-serif\">"
-      << escape(view_.title) << "</text>\n";
+      << xmlEscape(view_.title) << "</text>\n";
     for (const auto& e : body_) o << e << '\n';
     o << "</g>\n";
     return o.str();
@@ -193,28 +194,6 @@ class Canvas {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", v);
     return buf;
-  }
-  static std::string escape(const std::string& s) {
-    std::string r;
-    for (char ch : s) {
-      switch (ch) {
-        case '<':
-          r += "&lt;";
-          break;
-        case '>':
-          r += "&gt;";
-          break;
-        case '&':
-          r += "&amp;";
-          break;
-        case '"':
-          r += "&quot;";
-          break;
-        default:
-          r += ch;
-      }
-    }
-    return r;
   }
 
  private:
@@ -252,8 +231,7 @@ inline std::string document(std::span<const Canvas> panels, const std::string& c
   }
   if (!caption.empty())
     o << "<text x=\"10\" y=\"" << Canvas::num(h + 20 + 14)
-      << "\" font-size=\"12\" font-family=\"sans-serif\">" << Canvas::escape(caption)
-      << "</text>\n";
+      << "\" font-size=\"12\" font-family=\"sans-serif\">" << xmlEscape(caption) << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }
