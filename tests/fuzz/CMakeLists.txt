@@ -15,11 +15,14 @@ set(ECE_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,${ECE_FUZZ_UBSAN} -fno-sani
 set(_src ${PROJECT_SOURCE_DIR}/src)
 add_library(ece_fuzz_support STATIC
             ${_src}/core/geometry.cpp ${_src}/core/scene.cpp ${_src}/core/io.cpp
+            ${_src}/core/io/urdf_robot.cpp ${_src}/core/io/urdf_bodies.cpp
             ${_src}/core/workspace.cpp ${_src}/app/execute_problem.cpp execute_instances.cpp)
 target_compile_definitions(ece_fuzz_support PUBLIC ECE_COMPILED_LIBRARY
                                                    ECE_DATA_DIR="${ECE_DATA_DIR}")
 target_compile_options(ece_fuzz_support PUBLIC ${ECE_FUZZ_FLAGS})
-target_link_libraries(ece_fuzz_support PUBLIC ece ece_warnings Threads::Threads)
+# A problem file may name a URDF robot: the loader parses it with urdfdom (not instrumented).
+target_link_libraries(ece_fuzz_support PUBLIC ece ece_warnings Threads::Threads
+                                              urdfdom::urdfdom_model)
 
 set(ECE_FUZZ_TARGETS problem scene plan policy execute)
 foreach(t IN LISTS ECE_FUZZ_TARGETS)
