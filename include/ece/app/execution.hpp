@@ -161,6 +161,7 @@ inline policy::SimulationSettings executionSettings(const PlannerSettings& s) {
   out.step = s.step;
   out.margin = s.margin;
   out.min_steps = 0;
+  out.certified_steps = s.certified_steps;
   out.max_steps = s.guarded_max_length > 0.0
                       ? static_cast<int>(std::ceil(s.guarded_max_length / s.step))
                       : static_cast<int>(std::ceil(10.0 / s.step));

@@ -38,6 +38,8 @@ struct SolveOptions {
   /// it has: core/interrupt.hpp's flag makes Ctrl-C end a run with its partial result.
   const std::atomic<bool>* interrupt = nullptr;
   belief::UncertaintySpace uncertainty_space = belief::UncertaintySpace::Tool;
+  /// Skip the collision probe on steps proven free (same plans; off to measure the saving).
+  bool certified_steps = true;
 };
 
 struct SolveResult {

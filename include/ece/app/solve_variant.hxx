@@ -40,6 +40,7 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
   PlannerConfiguration c = plannerConfiguration(problem.params);
   c.planner.verbose = o.verbose;
   c.planner.uncertainty_space = o.uncertainty_space;
+  c.planner.certified_steps = o.certified_steps;
   if (baseline) {
     c.planner.particles = 1;
     c.planner.gamma_nn = c.planner.gamma_action = 0.0;

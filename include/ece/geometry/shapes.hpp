@@ -80,6 +80,18 @@ struct Aabb {
     max = max.cwiseMax(p);
   }
   Vec3 center() const { return 0.5 * (min + max); }
+  /// Euclidean distance between the two boxes (0 when they overlap): a lower bound on the
+  /// distance between anything inside one and anything inside the other.
+  double gap(const Aabb& o) const { return std::sqrt(squaredGap(o)); }
+  double squaredGap(const Aabb& o) const {
+    const double *lo = min.data(), *hi = max.data(), *olo = o.min.data(), *ohi = o.max.data();
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::max({olo[i] - hi[i], lo[i] - ohi[i], 0.0});
+      s += d * d;
+    }
+    return s;
+  }
 };
 
 /// World-frame bounding box of a placed shape. A half-space is unbounded except where its
@@ -135,6 +147,22 @@ inline Aabb aabb(const Shape& shape, const Pose& pose) {
           }
           return b;
         }
+      },
+      shape);
+}
+
+/// Radius of the smallest ball about the shape's frame origin that holds it (infinite for a
+/// half-space): how far a point of the shape can be from where its pose puts the origin.
+inline double boundingRadius(const Shape& shape) {
+  return std::visit(
+      [](const auto& s) -> double {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, Sphere>) return s.radius;
+        if constexpr (std::is_same_v<S, Box>) return s.half_extents.norm();
+        if constexpr (std::is_same_v<S, Capsule>) return s.half_length + s.radius;
+        if constexpr (std::is_same_v<S, Cylinder>)
+          return std::sqrt(s.radius * s.radius + s.half_length * s.half_length);
+        return std::numeric_limits<double>::infinity();
       },
       shape);
 }

@@ -25,6 +25,7 @@ policy::SimulationSettings BeliefSpace<T>::simulationSettings(const PlannerSetti
   out.step = s.step;
   out.margin = s.margin;
   out.min_steps = s.min_steps;
+  out.certified_steps = s.certified_steps;
   out.max_steps = s.guarded_max_length > 0.0
                       ? static_cast<int>(std::ceil(s.guarded_max_length / s.step))
                       : static_cast<int>(std::ceil(10.0 / s.step));

@@ -35,6 +35,7 @@ struct PlannerSettings {
   double beta_init = 0.1;        ///< β_init (CEET, Alg. 3 line 4)
   double alpha = 0.1;            ///< α, rate of β increase (CEET)
   int start_attempts = 1000;     ///< rejection-sampling draws per initial particle
+  bool certified_steps = true;   ///< policy::SimulationSettings::certified_steps
   bool verbose = false;          ///< progress to stderr, a few times per second
   double progress_period = 0.5;  ///< seconds between progress lines
 };

@@ -36,6 +36,9 @@ struct SimulationSettings {
   int min_steps = 0;              ///< motions ending earlier fail (the original: 5)
   int poll_every = 32;            ///< steps between termination-condition checks
   int projection_iterations = 8;  ///< slide re-projection Newton steps
+  /// Line motions skip the full probe on steps the swept-motion bounds prove free (the same
+  /// answers, so the same plans; off only to measure what it saves).
+  bool certified_steps = true;
 };
 
 template <robot::Robot R, class Noise>

@@ -105,12 +105,13 @@ Simulated<typename Ctx::Robot> simulateLine(const Ctx& ctx, const typename Ctx::
   const belief::ContactList& initial = start.contacts;  // start outlives the simulation
   bool in_initial = !initial.empty();
   auto state = ctx.noise().beginAction(rng);
+  det.beginMotion();
   auto fail = [&](StopEvent e) { return failWith(out, e); };
   for (int k = 1; k <= cmd.steps; ++k) {
     if (k % set.poll_every == 0 && ctx.shouldStop()) return fail(StopEvent::Aborted);
     const Cfg dq = ctx.noise().perturb(cmd.step, state, rng);
     const Cfg next = p.q + dq;
-    const sensing::Probe pr = det.probe(next);
+    const sensing::Probe pr = set.certified_steps ? det.probeStep(next, dq) : det.probe(next);
     if (pr == sensing::Probe::Infeasible) return fail(StopEvent::Invalid);
     out.steps = k;
     if (pr == sensing::Probe::Touch) {

@@ -71,6 +71,7 @@ class PlanarGripper {
       b.is_sensor = p.sensor;
       bodies_.push_back(std::move(b));
     }
+    motion_bounds_.assign(bodies_.size() * kDof, 1.0);  // a translation moves every point by |Δq|
   }
 
   const std::string& name() const { return name_; }
@@ -115,6 +116,9 @@ class PlanarGripper {
     }
   }
 
+  /// Every body moves exactly as the joints do: bound 1 per metre of either joint.
+  std::span<const double> motionBounds() const { return motion_bounds_; }
+
   /// Every point of the gripper translates with (q0, q1); no rotation.
   Jacobian jacobian(const Configuration& /*q*/, int link, const geometry::Vec3& /*p*/) const {
     if (link != 0)
@@ -134,6 +138,7 @@ class PlanarGripper {
   Configuration lower_, upper_;
   std::vector<Body> bodies_;
   SelfCollisionPairs pairs_;
+  std::vector<double> motion_bounds_;
 };
 
 }  // namespace ece::robot

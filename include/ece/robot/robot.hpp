@@ -57,6 +57,11 @@ concept Robot = requires(const R& r, const typename R::Configuration& q, int lin
   /// World pose of every body, out.size() == bodies().size().
   r.bodyPoses(q, out);
   { r.selfCollisionPairs() } -> std::convertible_to<const SelfCollisionPairs&>;
+  /// Swept-motion bounds, row-major bodies() x kDof: no point of body b moves farther than
+  /// Σ_j |Δq_j| · bound(b, j) along any joint path whose joint j travels |Δq_j|, from any
+  /// configuration (metres per radian or per metre). Collision checkers certify free motion
+  /// with it (Schwarzer, Saha & Latombe 2005, "Adaptive dynamic collision checking").
+  { r.motionBounds() } -> std::convertible_to<std::span<const double>>;
   // Customisation points: what generic code (workspace guidance, CET's sampling) may exploit.
   /// A planar Cartesian robot: its tool moves in the world x–y plane, the joint box is its
   /// reach and configurationAtTool is exact (the planar gripper problems).

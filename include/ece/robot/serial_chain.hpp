@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -129,6 +130,7 @@ class SerialChain {
         throw std::invalid_argument(who + "self-collision pair (" + std::to_string(i) + ", " +
                                     std::to_string(j) + ") is not two distinct bodies of " +
                                     std::to_string(nb));
+    computeMotionBounds();
   }
 
   const std::string& name() const { return d_.name; }
@@ -139,6 +141,8 @@ class SerialChain {
   std::span<const Body> bodies() const { return d_.bodies; }
   const SelfCollisionPairs& selfCollisionPairs() const { return d_.self_collision_pairs; }
   const std::array<DhParameters, Dof>& dh() const { return d_.dh; }
+  /// Swept-motion bounds (robot.hpp), row-major bodies() x Dof.
+  std::span<const double> motionBounds() const { return motion_bounds_; }
   /// True when joint i (0-based) translates (its limits and steps are metres, not radians).
   bool prismatic(int i) const {
     return d_.joints && (*d_.joints)[static_cast<std::size_t>(i)].type == JointType::Prismatic;
@@ -221,6 +225,39 @@ class SerialChain {
     C.translation() += A.translation();
     C.makeAffine();
     return C;
+  }
+
+  // Joint i turns everything beyond it about an axis through frame i's origin o_i, so a point p
+  // of a body on link L > i moves at (its distance from that axis) per radian at most. That
+  // distance is at most the part of o_{i+1} − o_i across the axis (|a| for DH: d runs along it)
+  // plus |p − o_{i+1}|, which the link lengths out to the body (a prismatic joint's longest
+  // extension included), the body's offset and its bounding radius bound at every
+  // configuration. A prismatic joint i moves those points by exactly |Δq_i|.
+  void computeMotionBounds() {
+    std::array<double, Dof> full{}, across{};  // |o_{k+1} − o_k|, and its part across axis k
+    for (int k = 0; k < Dof; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      if (d_.joints) {
+        const AxisJoint& j = (*d_.joints)[u];
+        const geometry::Vec3 t = j.post.translation();
+        full[u] = t.norm();
+        across[u] = (t - j.axis.dot(t) * j.axis).norm();
+        if (prismatic(k)) full[u] += std::max(std::abs(d_.lower[k]), std::abs(d_.upper[k]));
+      } else {
+        full[u] = std::sqrt(d_.dh[u].a * d_.dh[u].a + d_.dh[u].d * d_.dh[u].d);
+        across[u] = std::abs(d_.dh[u].a);
+      }
+    }
+    motion_bounds_.assign(d_.bodies.size() * Dof, 0.0);
+    for (std::size_t b = 0; b < d_.bodies.size(); ++b) {
+      const Body& body = d_.bodies[b];
+      double r = body.offset.translation().norm() + geometry::boundingRadius(body.shape);
+      for (int i = body.link - 1; i >= 0; --i) {  // r bounds |p − o_{i+1}| here
+        const auto u = static_cast<std::size_t>(i);
+        motion_bounds_[b * Dof + u] = prismatic(i) ? 1.0 : across[u] + r;
+        r += full[u];
+      }
+    }
   }
 
   void validateJoint(const std::string& who, int i) {
@@ -310,6 +347,7 @@ class SerialChain {
   std::array<double, Dof> sin_alpha_{};
   std::array<int, Dof> coordinate_{};  ///< axis joints: k when the axis is ±e_k, else -1
   std::array<double, Dof> sign_{};
+  std::vector<double> motion_bounds_;  ///< bodies x Dof, row-major
 };
 
 }  // namespace ece::robot

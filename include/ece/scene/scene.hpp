@@ -71,6 +71,10 @@ class Scene {
   /// the minimum over all obstacles, exactly, in O(log n) for a scene of small obstacles.
   double clearance(const geometry::Vec3& p, int skip = -1) const;
 
+  /// A lower bound on the distance from anything inside `box` to any obstacle (0 when one may
+  /// touch it): the obstacles' bounding boxes, and half-spaces exactly. Cheaper than any
+  /// pairwise query, it certifies free motion (sensing::ContactDetector::probeStep).
+  double boxClearance(const geometry::Aabb& box) const;
   /// True when p is inside (signed distance < 0) an obstacle other than `skip`: exactly
   /// clearance(p, skip) < 0, but only the obstacles whose boxes hold p are evaluated.
   bool insideOther(const geometry::Vec3& p, int skip = -1) const;
@@ -151,5 +155,6 @@ ECE_INLINE double pointSignedDistance(const geometry::Shape& shape, const geomet
 }  // namespace ece::scene
 
 #ifndef ECE_COMPILED_LIBRARY
+#include "ece/scene/detail/scene_bounds_impl.hpp"
 #include "ece/scene/detail/scene_impl.hpp"
 #endif

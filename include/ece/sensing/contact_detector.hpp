@@ -2,9 +2,11 @@
 //
 // Usage:
 //   ece::sensing::ContactDetector<R> det(robot, scene, /*margin=*/1e-3);
-//   if (det.touches(q)) ...;                          // boolean, cheapest: any body near an
-//   obstacle ece::belief::ContactList contacts; switch (det.classify(q, contacts)) { case
-//   ContactStatus::Invalid: ... }
+//   if (det.touches(q)) ...;          // boolean, cheapest: any body near an obstacle
+//   ece::belief::ContactList contacts;
+//   if (det.classify(q, contacts) == ContactStatus::Invalid) ...;
+//   det.beginMotion();                 // then per step dq of a joint-space line:
+//   if (det.probeStep(q + dq, dq) == Probe::Free) ...;  // probe(q + dq)'s answer, often no FK
 //
 // C_valid (paper §3): inside the joint limits, no self-collision, and no contact on a body that
 // is not a sensor. Two shapes are "in contact" when their distance is at most the security
@@ -12,6 +14,7 @@
 // penetrating. The detector owns scratch buffers (poses, contacts): one per thread.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -37,6 +40,13 @@ class ContactDetector {
     contacts_.reserve(16);
     sensor_.clear();
     for (const auto& b : robot.bodies()) sensor_.push_back(b.is_sensor);
+    // A pair moves relative to itself only through the joints between its two links: the
+    // nearer body's link frame carries the farther body along every other joint.
+    for (const auto& [a, c] : robot.selfCollisionPairs()) {
+      const int la = robot.bodies()[static_cast<std::size_t>(a)].link;
+      const int lc = robot.bodies()[static_cast<std::size_t>(c)].link;
+      pair_span_.push_back({la < lc ? c : a, std::min(la, lc), std::max(la, lc)});
+    }
   }
 
   const R& robot() const { return *robot_; }
@@ -61,6 +71,30 @@ class ContactDetector {
   Probe probe(const Configuration& q) const {
     if (!feasible(q)) return Probe::Infeasible;
     return touchesAtCurrentPoses() ? Probe::Touch : Probe::Free;
+  }
+
+  /// Forget the free-motion certificate: the next probeStep probes in full.
+  void beginMotion() const {
+    certified_ = certified_on_ = false;
+    backoff_ = wait_ = skipped_ = 0;
+  }
+
+  /// probe(next) for the step dq that led to `next` along a motion (beginMotion() before its
+  /// first step), with the same answer: a step that the swept-motion bounds prove cannot have
+  /// brought any body within the margin of an obstacle, nor two bodies of a self-collision pair
+  /// together, since the last full probe is Free without FK. Each Free full probe renews the
+  /// certificate from its poses (conservative advancement, Schwarzer, Saha & Latombe 2005).
+  Probe probeStep(const Configuration& next, const Configuration& dq) const {
+    if (certified_) {
+      if (!robot::withinLimits(*robot_, next)) return Probe::Infeasible;
+      if (advanceCertificate(dq)) {
+        ++skipped_;
+        return Probe::Free;
+      }
+    }
+    const Probe p = probe(next);
+    if (p == Probe::Free) maybeCertify();
+    return p;
   }
 
   /// Full classification (limits, self-collision, contacts with normals and surfaces).
@@ -124,12 +158,109 @@ class ContactDetector {
     return out.empty() ? ContactStatus::Free : ContactStatus::Contact;
   }
 
+  // The bounds are exact arithmetic bounds; kSlack (0.1 µm) covers the rounding of the boxes
+  // and of the pair kernels that probe() would have run, three orders above either.
+  static constexpr double kSlack = 1e-7;
+
+  // Where the clearance is too small to skip a single step (a sensor sliding along a wall),
+  // certifying is pure cost: after a certificate that skipped nothing the next 1, 2, 4, 8 Free
+  // probes do not certify. Only the speed depends on this, never an answer.
+  void maybeCertify() const {
+    if (certified_on_ && skipped_ == 0) backoff_ = std::min(2 * backoff_ + 1, 8);
+    if (certified_on_ && skipped_ > 0) backoff_ = 0;
+    certified_on_ = false;
+    if (wait_ > 0) {
+      --wait_;
+      return;
+    }
+    wait_ = backoff_;
+    skipped_ = 0;
+    certified_on_ = true;
+    certify();
+  }
+
+  // Pair separations start as box gaps and become exact distances (at the certificate's poses,
+  // kept in cert_poses_) only for a pair whose gap runs out: most pairs never need one.
+  void certify() const {
+    const auto n = poses_.size();
+    boxes_.resize(n);
+    swept_.assign(n, 0.0);
+    clear_.resize(n);
+    const auto bodies = robot_->bodies();
+    for (std::size_t b = 0; b < n; ++b) {
+      boxes_[b] = geometry::aabb(bodies[b].shape, poses_[b]);
+      clear_[b] = scene_->boxClearance(boxes_[b]) - margin_ - kSlack;
+    }
+    const auto& pairs = robot_->selfCollisionPairs();
+    pair_clear_.resize(pairs.size());
+    pair_swept_.assign(pairs.size(), 0.0);
+    pair_exact_.assign(pairs.size(), 0);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto a = static_cast<std::size_t>(pairs[k].first);
+      const auto c = static_cast<std::size_t>(pairs[k].second);
+      pair_clear_[k] = boxes_[a].gap(boxes_[c]) - kSlack;
+    }
+    cert_poses_ = poses_;
+    certified_ = true;
+  }
+
+  // Adds the step's swept bound to every body and pair; false (and the certificate dropped) as
+  // soon as a body may have used up its clearance or a pair its separation.
+  bool advanceCertificate(const Configuration& dq) const {
+    constexpr auto dof = static_cast<std::size_t>(R::kDof);
+    const auto bounds = robot_->motionBounds();
+    const Configuration step = dq.cwiseAbs();
+    for (std::size_t b = 0; b < swept_.size(); ++b) {
+      double s = swept_[b];
+      for (std::size_t j = 0; j < dof; ++j)
+        s += step[static_cast<Eigen::Index>(j)] * bounds[b * dof + j];
+      swept_[b] = s;
+      if (!(s < clear_[b])) return certified_ = false;
+    }
+    const auto& pairs = robot_->selfCollisionPairs();
+    const auto bodies = robot_->bodies();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const PairSpan& span = pair_span_[k];
+      double s = pair_swept_[k];
+      const auto row = static_cast<std::size_t>(span.distal) * dof;
+      for (int j = span.first_joint; j < span.end_joint; ++j)
+        s += step[j] * bounds[row + static_cast<std::size_t>(j)];
+      pair_swept_[k] = s;
+      if (s < pair_clear_[k]) continue;
+      if (pair_exact_[k]) return certified_ = false;
+      const auto a = static_cast<std::size_t>(pairs[k].first);
+      const auto c = static_cast<std::size_t>(pairs[k].second);
+      geometry::DistanceResult d;
+      pair_clear_[k] = geometry::distance(bodies[a].shape, cert_poses_[a], bodies[c].shape,
+                                          cert_poses_[c], {false}, d) -
+                       kSlack;
+      pair_exact_[k] = 1;
+      if (!(s < pair_clear_[k])) return certified_ = false;
+    }
+    return true;
+  }
+
   const R* robot_;
   const scene::Scene* scene_;
   double margin_;
   std::vector<char> sensor_;
   mutable std::vector<geometry::Pose> poses_;
   mutable std::vector<scene::BodyContact> contacts_;
+  // The free-motion certificate (probeStep): per body its box, how far it may have moved since
+  // the certificate and how far it may move in all; per self-collision pair the separation.
+  mutable bool certified_ = false;
+  mutable bool certified_on_ = false;  ///< the last full probe certified (backoff bookkeeping)
+  mutable int skipped_ = 0, backoff_ = 0, wait_ = 0;
+  mutable std::vector<geometry::Aabb> boxes_;
+  mutable std::vector<double> swept_, clear_, pair_clear_, pair_swept_;
+  mutable std::vector<char> pair_exact_;
+  mutable std::vector<geometry::Pose> cert_poses_;
+  struct PairSpan {
+    int distal;       ///< the body on the farther link
+    int first_joint;  ///< joints first_joint .. end_joint - 1 (0-based) move the pair apart
+    int end_joint;
+  };
+  std::vector<PairSpan> pair_span_;
 };
 
 }  // namespace ece::sensing
