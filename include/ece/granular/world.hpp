@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "ece/geometry/shapes.hpp"
+#include "ece/granular/clump.hpp"
 #include "ece/granular/contact.hpp"
 #include "ece/granular/contact_table.hpp"
 #include "ece/granular/material.hpp"
@@ -45,8 +46,27 @@ struct Grain {
   Vec3 w = Vec3::Zero();  ///< angular velocity
   double radius = 0.0;
   double mass = 0.0;
-  double inertia = 0.0;  ///< kappa m r^2
+  double inertia = 0.0;  ///< kappa m r^2; for a clump member: its clump's contact figures
   int material = 0;
+  int clump = -1;  ///< owning clump, or -1 for a free sphere
+};
+
+/// A rigid multi-sphere body (clump.hpp). Its members are grains [first, first + count) whose
+/// pose and velocity World sets from the clump's; they carry the clump's mass (and smallest
+/// principal moment) so that contact damping sees the body that is hit. State: centre of mass,
+/// orientation, and angular momentum about the centre in the world frame (conserved exactly
+/// when no torque acts; omega follows from it).
+struct Clump {
+  Vec3 x = Vec3::Zero();  ///< centre of mass
+  Vec3 v = Vec3::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< principal frame -> world
+  Vec3 L = Vec3::Zero();                                  ///< angular momentum, world frame
+  Vec3 w = Vec3::Zero();                                  ///< angular velocity, world frame
+  double mass = 0.0;
+  Vec3 inertia = Vec3::Zero();  ///< principal moments
+  int first = 0, count = 0;
+  int material = 0;
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();  ///< last step, torque about x
 };
 
 enum class BodyKind { HalfSpace, Box };
@@ -91,6 +111,10 @@ class World {
   int addMaterial(const Material& m);
   int addGrain(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero(),
                const Vec3& w = Vec3::Zero());
+  /// A rigid clump with its centre of mass at x, principal frame turned by q; w in world frame.
+  int addClump(const ClumpModel& model, int material, const Vec3& x,
+               const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity(),
+               const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
   int addHalfSpace(const Vec3& point, const Vec3& normal, int material, std::string name = {});
   int addBox(const Vec3& center, const Mat3& rotation, const Vec3& half_extents, int material,
              bool kinematic = false, std::string name = {});
@@ -113,6 +137,10 @@ class World {
   const WorldOptions& options() const { return opt_; }
   std::vector<Grain>& grains() { return grains_; }
   const std::vector<Grain>& grains() const { return grains_; }
+  const std::vector<Clump>& clumps() const { return clumps_; }
+  Clump& clump(int c) { return clumps_.at(static_cast<std::size_t>(c)); }
+  /// Call after editing a clump's x, v, q or L by hand: moves its members and sets omega.
+  void syncClump(int c);
   Body& body(int i) { return bodies_.at(static_cast<std::size_t>(i)); }
   const Body& body(int i) const { return bodies_.at(static_cast<std::size_t>(i)); }
   int bodyCount() const { return static_cast<int>(bodies_.size()); }
@@ -124,7 +152,7 @@ class World {
   /// Pairs that carry a sphere and were calibrated, as (material a, material b).
   const std::vector<std::pair<int, int>>& calibratedPairs() const { return calibrated_; }
 
-  double kineticEnergy() const;
+  double kineticEnergy() const;  ///< free spheres and clumps (members are not counted twice)
   double maxSpeed() const;
   std::size_t contactCount() const { return prev_.size(); }
   long newContacts() const { return new_contacts_; }   ///< contacts begun since construction
@@ -144,6 +172,9 @@ class World {
   void allPairs();
   void gridPairs();
   bool neighborsStale() const;
+  void clumpForces();
+  void clumpKick(Clump& c, double h);
+  void clumpDrift(Clump& c);
   void buildNeighbors();
 
   WorldOptions opt_;
@@ -152,6 +183,8 @@ class World {
   std::vector<std::pair<int, int>> calibrated_;
   std::vector<Grain> grains_;
   std::vector<Body> bodies_;
+  std::vector<Clump> clumps_;
+  std::vector<Vec3> offset_;  // member centre in its clump's principal frame, per grain
   std::vector<Vec3> force_, torque_;
   ContactTable prev_, cur_;
   // cell grid and Verlet neighbour list (pairs i < j, sorted; positions at the last build)
@@ -171,6 +204,7 @@ class World {
 }  // namespace ece::granular
 
 #include "ece/granular/detail/neighbors_impl.hpp"
+#include "ece/granular/detail/world_clump.hpp"
 #include "ece/granular/detail/world_contact.hpp"
 #include "ece/granular/detail/world_setup.hpp"
 #include "ece/granular/detail/world_step.hpp"

@@ -42,6 +42,7 @@ inline void World::allPairs() {
     const Grain& si = grains_[static_cast<std::size_t>(i)];
     for (int j = i + 1; j < n; ++j) {
       const Grain& sj = grains_[static_cast<std::size_t>(j)];
+      if (si.clump >= 0 && si.clump == sj.clump) continue;  // members of one rigid body
       const double reach = si.radius + sj.radius + skin_;
       if ((sj.x - si.x).squaredNorm() < reach * reach) nbr_.emplace_back(i, j);
     }
@@ -104,6 +105,7 @@ inline void World::gridPairs() {
             const int j = cell_items_[static_cast<std::size_t>(k)];
             if (j <= i) continue;
             const Grain& sj = grains_[static_cast<std::size_t>(j)];
+            if (si.clump >= 0 && si.clump == sj.clump) continue;
             const double reach = si.radius + sj.radius + skin_;
             if ((sj.x - si.x).squaredNorm() < reach * reach) nbr_.emplace_back(i, j);
           }

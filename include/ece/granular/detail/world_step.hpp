@@ -24,7 +24,8 @@ inline void World::computeForces() {
   cur_.clear();
   const std::size_t n = grains_.size();
   for (std::size_t i = 0; i < n; ++i) {
-    force_[i] = grains_[i].mass * opt_.gravity;
+    // a clump member carries its clump's mass; gravity acts once on the clump (clumpForces)
+    force_[i] = grains_[i].clump < 0 ? Vec3(grains_[i].mass * opt_.gravity) : Vec3::Zero();
     torque_[i].setZero();
   }
   for (Body& b : bodies_) {
@@ -64,6 +65,7 @@ inline void World::computeForces() {
     }
   }
   std::swap(prev_, cur_);
+  if (!clumps_.empty()) clumpForces();
   forces_valid_ = true;
 }
 
@@ -76,9 +78,15 @@ inline void World::step() {
   const double h = 0.5 * dt_;
   for (std::size_t i = 0; i < n; ++i) {
     Grain& s = grains_[i];
+    if (s.clump >= 0) continue;
     s.v += (h / s.mass) * force_[i];
     s.w += (h / s.inertia) * torque_[i];
     s.x += dt_ * s.v;
+  }
+  for (int c = 0; c < static_cast<int>(clumps_.size()); ++c) {
+    clumpKick(clumps_[static_cast<std::size_t>(c)], h);
+    clumpDrift(clumps_[static_cast<std::size_t>(c)]);
+    syncClump(c);  // the contacts of the next force pass see the half-step velocities
   }
   for (Body& b : bodies_) {
     if (!b.kinematic) continue;
@@ -91,10 +99,18 @@ inline void World::step() {
   computeForces();
   for (std::size_t i = 0; i < n; ++i) {
     Grain& s = grains_[i];
+    if (s.clump >= 0) continue;
     s.v += (h / s.mass) * force_[i];
     s.w += (h / s.inertia) * torque_[i];
     if (lin_factor_ != 1.0) s.v *= lin_factor_;
     if (ang_factor_ != 1.0) s.w *= ang_factor_;
+  }
+  for (int c = 0; c < static_cast<int>(clumps_.size()); ++c) {
+    Clump& cl = clumps_[static_cast<std::size_t>(c)];
+    clumpKick(cl, h);
+    if (lin_factor_ != 1.0) cl.v *= lin_factor_;
+    if (ang_factor_ != 1.0) cl.L *= ang_factor_;
+    syncClump(c);
   }
   time_ += dt_;
   ++steps_;
@@ -109,7 +125,8 @@ inline void World::advance(double duration) {
 inline double World::kineticEnergy() const {
   double e = 0;
   for (const Grain& s : grains_)
-    e += 0.5 * s.mass * s.v.squaredNorm() + 0.5 * s.inertia * s.w.squaredNorm();
+    if (s.clump < 0) e += 0.5 * s.mass * s.v.squaredNorm() + 0.5 * s.inertia * s.w.squaredNorm();
+  for (const Clump& c : clumps_) e += 0.5 * c.mass * c.v.squaredNorm() + 0.5 * c.L.dot(c.w);
   return e;
 }
 

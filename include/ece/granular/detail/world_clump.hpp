@@ -1,0 +1,113 @@
+// ece/granular/detail/world_clump.hpp — World's rigid clumps: adding them, summing their
+// members' contact forces, and the rigid-body update. Included by world.hpp.
+//
+// Rotation: the kicks change the world-frame angular momentum L by the torque; the drift turns
+// the orientation with L held fixed, integrating q' = q (0, w_body) / 2 with
+// w_body = I^-1 q^-1 L by classical Runge-Kutta in sub-steps of at most 0.05 rad, then
+// normalising q. With no torque L is conserved exactly and the energy L.w / 2 up to the RK4
+// error O((|w| dt)^5) per step (both asserted in test_granular_clump).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "ece/granular/world.hpp"
+
+namespace ece::granular {
+
+inline int World::addClump(const ClumpModel& model, int material, const Vec3& x,
+                           const Eigen::Quaterniond& q, const Vec3& v, const Vec3& w) {
+  if (model.offsets.empty() || model.offsets.size() != model.radii.size() || !(model.mass > 0) ||
+      !(model.inertia.minCoeff() > 0))
+    throw std::invalid_argument("World::addClump: model '" + model.name + "' is not set up");
+  if (!x.allFinite() || !v.allFinite() || !w.allFinite() || !q.coeffs().allFinite() ||
+      !(q.norm() > 0))
+    throw std::invalid_argument("World::addClump: non-finite state for '" + model.name + "'");
+  Clump c;
+  c.x = x;
+  c.v = v;
+  c.q = q.normalized();
+  c.mass = model.mass;
+  c.inertia = model.inertia;
+  c.material = material;
+  c.first = static_cast<int>(grains_.size());
+  c.count = static_cast<int>(model.offsets.size());
+  const Mat3 R = c.q.toRotationMatrix();
+  c.L = R * model.inertia.cwiseProduct(R.transpose() * w);
+  const int id = static_cast<int>(clumps_.size());
+  for (std::size_t k = 0; k < model.offsets.size(); ++k) {
+    const int g = addGrain(x + R * model.offsets[k], model.radii[k], material);
+    Grain& s = grains_[static_cast<std::size_t>(g)];
+    s.clump = id;
+    s.mass = model.mass;
+    s.inertia = model.inertia.minCoeff();
+    offset_[static_cast<std::size_t>(g)] = model.offsets[k];
+  }
+  clumps_.push_back(c);
+  syncClump(id);
+  forces_valid_ = false;
+  return id;
+}
+
+inline void World::syncClump(int id) {
+  Clump& c = clumps_.at(static_cast<std::size_t>(id));
+  c.q.normalize();
+  const Mat3 R = c.q.toRotationMatrix();
+  c.w = R * (R.transpose() * c.L).cwiseQuotient(c.inertia);
+  for (int k = c.first; k < c.first + c.count; ++k) {
+    Grain& s = grains_[static_cast<std::size_t>(k)];
+    const Vec3 r = R * offset_[static_cast<std::size_t>(k)];
+    s.x = c.x + r;
+    s.v = c.v + c.w.cross(r);
+    s.w = c.w;
+  }
+}
+
+// Members got no gravity in computeForces (they carry the clump's mass); the clump gets it once.
+inline void World::clumpForces() {
+  for (Clump& c : clumps_) {
+    c.force = c.mass * opt_.gravity;
+    c.torque.setZero();
+    for (int k = c.first; k < c.first + c.count; ++k) {
+      const std::size_t i = static_cast<std::size_t>(k);
+      c.force += force_[i];
+      c.torque += (grains_[i].x - c.x).cross(force_[i]) + torque_[i];
+    }
+  }
+}
+
+inline void World::clumpKick(Clump& c, double h) {
+  c.v += (h / c.mass) * c.force;
+  c.L += h * c.torque;
+}
+
+inline void World::clumpDrift(Clump& c) {
+  c.x += dt_ * c.v;
+  const Vec3 Lb0 = c.q.conjugate() * c.L;  // only for the sub-step count
+  const double wmax = Lb0.cwiseQuotient(c.inertia).norm() * dt_;
+  const int sub = std::max(1, static_cast<int>(std::ceil(wmax / 0.05)));
+  const double h = dt_ / sub;
+  auto qdot = [&](const Eigen::Quaterniond& q) {
+    // q is not unit inside a Runge-Kutta stage; rotate by the normalised one
+    const Eigen::Quaterniond qn = q.normalized();
+    const Vec3 wb = (qn.conjugate() * c.L).cwiseQuotient(c.inertia);
+    Eigen::Quaterniond d = q * Eigen::Quaterniond(0, wb.x(), wb.y(), wb.z());
+    d.coeffs() *= 0.5;
+    return d;
+  };
+  for (int s = 0; s < sub; ++s) {
+    const Eigen::Quaterniond q0 = c.q;
+    auto at = [&](const Eigen::Quaterniond& k, double f) {
+      Eigen::Quaterniond r;
+      r.coeffs() = q0.coeffs() + f * k.coeffs();
+      return r;
+    };
+    const Eigen::Quaterniond k1 = qdot(q0), k2 = qdot(at(k1, 0.5 * h)), k3 = qdot(at(k2, 0.5 * h)),
+                             k4 = qdot(at(k3, h));
+    c.q.coeffs() =
+        q0.coeffs() + (h / 6.0) * (k1.coeffs() + 2 * k2.coeffs() + 2 * k3.coeffs() + k4.coeffs());
+    c.q.normalize();
+  }
+}
+
+}  // namespace ece::granular
