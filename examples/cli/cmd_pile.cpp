@@ -1,6 +1,7 @@
 // `ece pile`: the pile-grasping study of §7 (H1/H2/H3) with our DEM integrator.
 //
 //   ece pile --hypothesis h1 --trials 50 --seed 1 --threads 2 --json --svg pile.svg --plot h1.svg
+//   ece pile data/piles/h2.json --trials 8        # a pile file (pile_file.hpp); flags override it
 //
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
@@ -17,24 +18,38 @@
 #include "ece/granular/study.hpp"
 #include "ece/granular/study_report.hpp"
 #include "ece/viz/draw_pile.hpp"
+#include "pile_file.hpp"
 
 namespace {
 
-struct PileArgs {
-  std::string hypothesis;
-  int trials = 50;
-  std::uint64_t seed = 1;
+struct PileArgs : ece::cli::PileSettings {
+  std::string file;
   int threads = 0;
   bool json = false;
-  std::string svg, plot, rule = "pybullet";
-  double kappa = 0.4, dt_scale = 1.0;
-  std::vector<int> balls{1, 5, 10, 14, 15};
+  std::string svg, plot;
   int only = -1;
 };
 
+/// Settings from the pile file where the command line did not give them.
+void mergeFile(PileArgs& a, const CLI::App& sub) {
+  if (a.file.empty()) return;
+  const ece::cli::PileSettings f = ece::cli::loadPileFile(a.file);
+  auto unset = [&](const char* opt) { return sub.count(opt) == 0; };
+  if (unset("--hypothesis")) a.hypothesis = f.hypothesis;
+  if (unset("--trials")) a.trials = f.trials;
+  if (unset("--seed")) a.seed = f.seed;
+  if (unset("--rule")) a.rule = f.rule;
+  if (unset("--kappa")) a.kappa = f.kappa;
+  if (unset("--dt-scale")) a.dt_scale = f.dt_scale;
+  if (unset("--balls")) a.balls = f.balls;
+  a.base = f.base;
+}
+
 void run(const PileArgs& a) {
   using namespace ece::granular;
-  TrialConfig base;
+  if (a.hypothesis.empty())
+    throw std::invalid_argument("give --hypothesis h1|h2|h3 or a pile FILE (data/piles/)");
+  TrialConfig base = a.base;
   base.rule = a.rule == "physical" ? CombineRule::Physical : CombineRule::PyBullet;
   base.kappa = a.kappa;
   ece::cli::checkOutputPath(a.plot);
@@ -77,8 +92,9 @@ const ece::cli::Register reg{
       auto a = std::make_shared<PileArgs>();
       auto* sub =
           app.add_subcommand("pile", "Pile-grasping study of paper §7 (granular DEM): H1, H2, H3");
-      sub->add_option("--hypothesis", a->hypothesis, "h1, h2 or h3")
-          ->required()
+      sub->add_option("file", a->file,
+                      "pile file (JSON: study, ball, strategy, shovel; data/piles/h1.json)");
+      sub->add_option("--hypothesis", a->hypothesis, "h1, h2 or h3 (required without a file)")
           ->check(CLI::IsMember({"h1", "h2", "h3"}));
       sub->add_option("--trials", a->trials, "trials per condition")->check(CLI::Range(1, 100000));
       sub->add_option("--seed", a->seed, "study seed (trial seeds derive from it)");
@@ -99,8 +115,9 @@ const ece::cli::Register reg{
           ->check(CLI::Range(0.05, 0.6667));
       sub->add_option("--dt-scale", a->dt_scale, "multiply the automatic time step")
           ->check(CLI::Range(0.01, 5.0));
-      sub->callback([a] {
+      sub->callback([a, sub] {
         try {
+          mergeFile(*a, *sub);
           run(*a);
         } catch (const CLI::Error&) {
           throw;

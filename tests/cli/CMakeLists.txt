@@ -129,3 +129,20 @@ foreach(which plan execute pile)
                    ${CMAKE_CURRENT_BINARY_DIR}/interrupt_${which} ${which})
   set_tests_properties(cli:interrupt_${which} PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: ${which}")
 endforeach()
+
+# Pile files (examples/cli/pile_file.hpp, data/piles/): a bad value names the file, the field
+# and the value; the bundled files run as the flags they replace.
+ece_cli_expect(pile_unknown_key 2 "pile_unknown_key.json: /strategy/force_limt: unknown field" pile ${B}/pile_unknown_key.json)
+ece_cli_expect(pile_negative_speed 2 "pile_negative_speed.json: /strategy/speed: expected a number in \\[0.001, 2.0\\], got -0.1" pile ${B}/pile_negative_speed.json)
+ece_cli_expect(pile_absurd_radius 2 "pile_absurd_radius.json: /ball/radius: expected a number in \\[0.005, 0.1\\], got 1e\\+300" pile ${B}/pile_absurd_radius.json)
+ece_cli_expect(pile_infinite 2 "pile_infinite.json: malformed JSON: number overflow" pile ${B}/pile_infinite.json)
+ece_cli_expect(pile_nan 2 "pile_nan.json: malformed JSON" pile ${B}/pile_nan.json)
+ece_cli_expect(pile_bad_hypothesis 2 "pile_bad_hypothesis.json: /hypothesis: expected one of h1, h2, h3, got \"h4\"" pile ${B}/pile_bad_hypothesis.json)
+ece_cli_expect(pile_bad_balls 2 "pile_bad_balls.json: /balls/1: expected an integer in \\[1, 400\\], got 0" pile ${B}/pile_bad_balls.json)
+ece_cli_expect(pile_string_trials 2 "pile_string_trials.json: /trials: expected an integer in \\[1, 100000\\], got \"50\"" pile ${B}/pile_string_trials.json)
+ece_cli_expect(pile_missing_file 2 "/nonexistent_pile.json: cannot open" pile /nonexistent_pile.json)
+ece_cli_expect(pile_no_hypothesis 2 "give --hypothesis h1\\|h2\\|h3 or a pile FILE" pile --trials 1)
+add_test(NAME cli:pile_file_same_as_flags
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pile_file_same.sh $<TARGET_FILE:ece_cli>
+                 ${ECE_DATA_DIR}/piles ${CMAKE_CURRENT_BINARY_DIR}/pile_file_same)
+set_tests_properties(cli:pile_file_same_as_flags PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: pile_file_same")

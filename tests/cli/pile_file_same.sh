@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The bundled pile files (data/piles/) give the same results as the flags they replace, flags
+# given beside a file override it, and the file's strategy reaches the trials.
+# Usage: pile_file_same.sh <ece> <data/piles dir> <work dir>
+set -u
+ece=$1 piles=$2 work=$3
+mkdir -p "$work"
+cd "$work" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+# wall_seconds is the only field that may differ between two runs
+run() { "$ece" pile "$@" --json 2>/dev/null | grep -v wall_seconds; }
+
+for h in h1 h2 h3; do
+  run "$piles/$h.json" --trials 1 --only 0 > file_$h.json || fail "$h: file run"
+  run --hypothesis "$h" --trials 1 --only 0 > flags_$h.json || fail "$h: flag run"
+  cmp -s file_$h.json flags_$h.json || fail "$h: file and flags differ"
+  grep -q '"per_trial"' file_$h.json || fail "$h: no trial in the output"
+done
+run "$piles/h2.json" --trials 1 --only 1 --seed 5 > file_seed.json || fail "seed override run"
+run --hypothesis h2 --trials 1 --only 1 --seed 5 > flags_seed.json || fail "seed flag run"
+cmp -s file_seed.json flags_seed.json || fail "--seed beside a file is not applied"
+run "$piles/h2.json" --trials 1 --only 1 > file_seed1.json || fail "seed-1 run"
+cmp -s file_seed.json file_seed1.json && fail "--seed 5 gave the seed-1 result"
+sed 's/"slide": 0.3/"slide": 0.02/' "$piles/h2.json" > short_slide.json
+run short_slide.json --trials 1 --only 0 > short.json || fail "short slide run"
+cmp -s short.json file_h2.json && fail "the file's strategy/slide did not reach the trial"
+echo "PASS: pile_file_same"
