@@ -2,6 +2,7 @@
 //
 //   ece pile --hypothesis h1 --trials 50 --seed 1 --threads 2 --json --svg pile.svg --plot h1.svg
 //   ece pile data/piles/h2.json --trials 8        # a pile file (pile_file.hpp); flags override it
+//   ece pile --order data/orders/lime.json --orders 50 --threads 2   # bin picking (order.hpp)
 //
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
@@ -19,11 +20,13 @@
 #include "ece/granular/study_report.hpp"
 #include "ece/viz/draw_pile.hpp"
 #include "pile_file.hpp"
+#include "pile_orders.hpp"
 
 namespace {
 
 struct PileArgs : ece::cli::PileSettings {
-  std::string file;
+  std::string file, order;
+  int orders = 50;
   int threads = 0;
   bool json = false;
   std::string svg, plot;
@@ -47,6 +50,13 @@ void mergeFile(PileArgs& a, const CLI::App& sub) {
 
 void run(const PileArgs& a) {
   using namespace ece::granular;
+  if (!a.order.empty()) {
+    const int threads = a.threads > 0
+                            ? a.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    ece::cli::runOrders(a.order, a.orders, a.seed, threads, a.json, std::cout);
+    return;
+  }
   if (a.hypothesis.empty())
     throw std::invalid_argument("give --hypothesis h1|h2|h3 or a pile FILE (data/piles/)");
   TrialConfig base = a.base;
@@ -96,6 +106,10 @@ const ece::cli::Register reg{
                       "pile file (JSON: study, ball, strategy, shovel; data/piles/h1.json)");
       sub->add_option("--hypothesis", a->hypothesis, "h1, h2 or h3 (required without a file)")
           ->check(CLI::IsMember({"h1", "h2", "h3"}));
+      sub->add_option("--order", a->order,
+                      "bin-picking order file (data/orders/*.json): R = attempts per order");
+      sub->add_option("--orders", a->orders, "orders to simulate with --order")
+          ->check(CLI::Range(1, 100000));
       sub->add_option("--trials", a->trials, "trials per condition")->check(CLI::Range(1, 100000));
       sub->add_option("--seed", a->seed, "study seed (trial seeds derive from it)");
       sub->add_option("--threads", a->threads, "worker threads (0: all cores)")

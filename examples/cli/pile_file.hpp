@@ -96,6 +96,34 @@ class PileFields {
   std::string file_;
 };
 
+/// The "strategy" and "shovel" objects of a pile or order file, into c.
+inline void readStrategy(const PileFields& f, const nlohmann::ordered_json& doc,
+                         granular::TrialConfig& c) {
+  if (doc.contains("strategy")) {
+    const auto& v = f.object(doc["strategy"], "/strategy",
+                             {"speed", "slide", "force_limit", "start_gap", "wall_stop"});
+    f.number(v, "/strategy", "speed", 0.001, 2.0, c.speed);
+    f.number(v, "/strategy", "slide", 0.01, 2.0, c.slide);
+    f.number(v, "/strategy", "force_limit", 0.01, 1000.0, c.force_limit);
+    f.number(v, "/strategy", "start_gap", 0.0, 1.0, c.start_gap);
+    f.number(v, "/strategy", "wall_stop", 0.0, 0.1, c.wall_stop);
+  }
+  if (doc.contains("shovel")) {
+    const auto& v = f.object(
+        doc["shovel"], "/shovel",
+        {"width", "finger_length", "palm_length", "back_height", "thickness", "theta_deg"});
+    granular::ShovelGeometry& g = c.shovel;
+    f.number(v, "/shovel", "width", 0.01, 1.0, g.width);
+    f.number(v, "/shovel", "finger_length", 0.01, 1.0, g.finger_length);
+    f.number(v, "/shovel", "palm_length", 0.005, 1.0, g.palm_length);
+    f.number(v, "/shovel", "back_height", 0.005, 1.0, g.back_height);
+    f.number(v, "/shovel", "thickness", 0.001, 0.1, g.thickness);
+    double deg = g.theta * 180.0 / std::numbers::pi;
+    f.number(v, "/shovel", "theta_deg", 1.0, 80.0, deg);
+    if (v.contains("theta_deg")) g.theta = deg * std::numbers::pi / 180.0;
+  }
+}
+
 }  // namespace detail
 
 inline PileSettings loadPileFile(const std::string& path, const io::ReadLimits& limits = {}) {
@@ -133,29 +161,7 @@ inline PileSettings loadPileFile(const std::string& path, const io::ReadLimits& 
     f.object(doc["ball"], "/ball", {"radius"});
     f.number(doc["ball"], "/ball", "radius", 0.005, 0.1, c.radius);
   }
-  if (doc.contains("strategy")) {
-    const auto& v = f.object(doc["strategy"], "/strategy",
-                             {"speed", "slide", "force_limit", "start_gap", "wall_stop"});
-    f.number(v, "/strategy", "speed", 0.001, 2.0, c.speed);
-    f.number(v, "/strategy", "slide", 0.01, 2.0, c.slide);
-    f.number(v, "/strategy", "force_limit", 0.01, 1000.0, c.force_limit);
-    f.number(v, "/strategy", "start_gap", 0.0, 1.0, c.start_gap);
-    f.number(v, "/strategy", "wall_stop", 0.0, 0.1, c.wall_stop);
-  }
-  if (doc.contains("shovel")) {
-    const auto& v = f.object(
-        doc["shovel"], "/shovel",
-        {"width", "finger_length", "palm_length", "back_height", "thickness", "theta_deg"});
-    granular::ShovelGeometry& g = c.shovel;
-    f.number(v, "/shovel", "width", 0.01, 1.0, g.width);
-    f.number(v, "/shovel", "finger_length", 0.01, 1.0, g.finger_length);
-    f.number(v, "/shovel", "palm_length", 0.005, 1.0, g.palm_length);
-    f.number(v, "/shovel", "back_height", 0.005, 1.0, g.back_height);
-    f.number(v, "/shovel", "thickness", 0.001, 0.1, g.thickness);
-    double deg = g.theta * 180.0 / std::numbers::pi;
-    f.number(v, "/shovel", "theta_deg", 1.0, 80.0, deg);
-    if (v.contains("theta_deg")) g.theta = deg * std::numbers::pi / 180.0;
-  }
+  detail::readStrategy(f, doc, c);
   return s;
 }
 

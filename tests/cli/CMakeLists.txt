@@ -146,3 +146,8 @@ add_test(NAME cli:pile_file_same_as_flags
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pile_file_same.sh $<TARGET_FILE:ece_cli>
                  ${ECE_DATA_DIR}/piles ${CMAKE_CURRENT_BINARY_DIR}/pile_file_same)
 set_tests_properties(cli:pile_file_same_as_flags PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: pile_file_same")
+# Bin-picking order files (examples/cli/order_file.hpp, data/orders/).
+ece_cli_expect(order_bad_object 2 "order_bad_object.json: /object: expected one of cylinder, apple, lime, tennis_ball, got \"cube\"" pile --order ${B}/order_bad_object.json --orders 1)
+ece_cli_expect(order_too_large 2 "order_too_large.json: /order: an order of 4 from 3 items cannot be filled" pile --order ${B}/order_too_large.json --orders 1)
+ece_cli_expect(order_negative_tilt 2 "order_negative_tilt.json: /tilt_deg: expected a number in \\[0.0, 30.0\\], got -5" pile --order ${B}/order_negative_tilt.json --orders 1)
+ece_cli_expect(order_tennis_balls 0 "tennis_ball: R = [0-9.]+ \\[[0-9.]+, [0-9.]+\\] \\(95 %, 2 orders.*paper 4.65" pile --order ${ECE_DATA_DIR}/orders/tennis_ball.json --orders 2 --threads 1)

@@ -1,0 +1,304 @@
+// ece/granular/order.hpp — the §7 bin-picking use case: fill an order of N items of one kind
+// from a bin tilted 5 deg, with repeated pile-centred shovel attempts.
+//
+// Usage:
+//   ece::granular::OrderConfig c;  c.object = ece::granular::cylinderPreset();
+//   ece::granular::OrderResult r = ece::granular::runOrder(c, seed);   // r.attempts is R
+//
+// Bin frame: floor z = 0, the low wall is the box x < 0, the other walls at x = bin_x, y = 0 and
+// y = bin_y. The tilt is applied to gravity (g turned by tilt_deg about y, downhill = -x), so the
+// hand moving along the floor moves along the tilted bin floor. At the start `items` objects are
+// dropped (seeded positions and orientations) near the low wall and settle against it. Each
+// attempt: a new world holding the items left in the bin with their state (velocities and
+// orientations kept; contact history starts afresh), settling, then the strategy of trial.hpp —
+// lower onto the floor start_gap in front of the pile, slide toward the low wall (a 10 ms
+// low-passed opposing force of force_limit, the finger tip within wall_stop of the wall, or slide
+// metres stop it), hold 0.3 s, close the fingers in 0.5 s, lift 10 cm, hold 0.5 s. The aim gets a
+// lateral N(0, aim_sigma) error per attempt; all draws of an order come from one generator seeded
+// by the order's seed. Held: an item whose lowest point is hold_height above the floor. If the held
+// items fit into the order they are placed (removed), otherwise they are dropped back: the next
+// attempt's world has no hand, so they fall onto the pile. R = attempts until N items are placed.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ece/granular/clump_presets.hpp"
+#include "ece/granular/shovel.hpp"
+#include "ece/granular/trial.hpp"
+
+namespace ece::granular {
+
+struct OrderConfig {
+  ObjectPreset object = tennisBallPreset();
+  int items = 10;  ///< objects in the bin at the start (the pile's state M)
+  int order = 4;   ///< N items to place
+  int max_attempts = 40;
+  double tilt_deg = 5.0;
+  double bin_x = 0.40, bin_y = 0.30, wall_height = 0.20;
+  double hold_height = 0.04;  ///< lowest point above the floor that counts as held [m]
+  /// Lateral aim error of each attempt, N(0, aim_sigma) [m]: without it a miss leaves the bin
+  /// unchanged and every later attempt repeats it exactly (a robot's placement is not exact).
+  double aim_sigma = 0.01;
+  TrialConfig strategy;  ///< speed, slide, force_limit, start_gap, wall_stop, shovel, rule
+};
+
+struct AttemptRecord {
+  int held = 0;
+  bool placed = false;      ///< held items fitted into the order
+  std::string stop_reason;  ///< "distance", "force" or "wall"
+  double peak_force = 0.0;
+};
+
+struct OrderResult {
+  std::uint64_t seed = 0;
+  int attempts = 0, placed = 0;
+  int remaining = 0;  ///< items left in the bin at the end
+  bool complete = false;
+  std::vector<AttemptRecord> log;
+  double dt = 0.0, sim_time = 0.0, wall_seconds = 0.0;
+  long sphere_steps = 0;
+};
+
+/// Material of an order's objects: the study's 60 g ball parameters for every kind (COR 0.72,
+/// friction 0.5, Bullet rolling/spinning 0.001); the clump's own mass decides its inertia.
+inline Material orderMaterial(const ObjectPreset& o) {
+  Material m = tennisBall(0.06);
+  m.name = o.name;
+  if (o.shape.radii.size() == 1) {
+    const double r = o.shape.radii[0];
+    m.density = o.mass / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+  }
+  return m;
+}
+
+namespace detail {
+
+/// State of one object between attempts.
+struct ItemState {
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero(), w = Vec3::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+};
+
+struct OrderWorld {
+  const OrderConfig& c;
+  World w;
+  int mat, surf;
+  Shovel hand;
+  std::vector<int> walls;
+  bool clumps;
+
+  OrderWorld(const OrderConfig& config, const ClumpModel& model, const WorldOptions& wo,
+             const std::vector<ItemState>& items)
+      : c(config),
+        w(wo),
+        mat(w.addMaterial(orderMaterial(c.object))),
+        surf(w.addMaterial(rigidSurface("bin"))),
+        hand(w, surf, c.strategy.shovel),
+        clumps(c.object.shape.radii.size() > 1) {
+    const double T = 0.05, H = c.wall_height / 2, X = c.bin_x, Y = c.bin_y;
+    const Mat3 I = Mat3::Identity();
+    w.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), surf, "floor");
+    walls.push_back(w.addBox({-T, Y / 2, H}, I, {T, Y / 2 + 2 * T, H}, surf, false, "low_wall"));
+    walls.push_back(w.addBox({X + T, Y / 2, H}, I, {T, Y / 2 + 2 * T, H}, surf, false, "high"));
+    walls.push_back(w.addBox({X / 2, -T, H}, I, {X / 2, T, H}, surf, false, "side_0"));
+    walls.push_back(w.addBox({X / 2, Y + T, H}, I, {X / 2, T, H}, surf, false, "side_1"));
+    enableHand(false);
+    for (const ItemState& s : items) {
+      if (clumps) {
+        const int k = w.addClump(model, mat, s.x, s.q, s.v);
+        w.clump(k).L = s.w;  // the clump carries L between attempts
+        w.syncClump(k);
+      } else {
+        w.addGrain(s.x, c.object.shape.radii[0], mat, s.v, s.w);
+      }
+    }
+    w.finalize();
+  }
+  void enableHand(bool on) {
+    for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.setEnabled(b, on);
+  }
+  int count() const {
+    return clumps ? static_cast<int>(w.clumps().size()) : static_cast<int>(w.grains().size());
+  }
+  ItemState state(int i) const {
+    ItemState s;
+    if (clumps) {
+      const Clump& k = w.clumps()[static_cast<std::size_t>(i)];
+      s.x = k.x;
+      s.v = k.v;
+      s.w = k.L;
+      s.q = k.q;
+    } else {
+      const Grain& g = w.grains()[static_cast<std::size_t>(i)];
+      s.x = g.x;
+      s.v = g.v;
+      s.w = g.w;
+    }
+    return s;
+  }
+  double lowest(int i) const {
+    const auto& gs = w.grains();
+    if (!clumps)
+      return gs[static_cast<std::size_t>(i)].x.z() - gs[static_cast<std::size_t>(i)].radius;
+    const Clump& k = w.clumps()[static_cast<std::size_t>(i)];
+    double z = 1e300;
+    for (int m = k.first; m < k.first + k.count; ++m)
+      z = std::min(z,
+                   gs[static_cast<std::size_t>(m)].x.z() - gs[static_cast<std::size_t>(m)].radius);
+    return z;
+  }
+  /// Steps until every sphere is slower than 1 cm/s (after min_t) or max_t.
+  void settle(double min_t, double max_t) {
+    const double t0 = w.time();
+    const long check = std::max(1L, std::lround(0.01 / w.dt()));
+    for (long k = 0; w.time() - t0 < max_t; ++k) {
+      w.step();
+      if (k % check == 0 && w.time() - t0 > min_t && w.maxSpeed() < 0.01) break;
+    }
+  }
+  void steps(double duration, const std::function<void(double)>& pose) {
+    const long n = std::lround(duration / w.dt());
+    for (long k = 0; k < n; ++k) {
+      pose(static_cast<double>(k) / n);
+      w.step();
+    }
+  }
+};
+
+/// Seeded drop positions (bounding balls apart) in a column near the low wall; random turns.
+inline std::vector<ItemState> dropItems(const OrderConfig& c, double extent, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> ux(extent + 0.005, std::min(c.bin_x, 0.2) - extent),
+      uy(c.bin_y / 2 - 0.1, c.bin_y / 2 + 0.1), u01(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<ItemState> out;
+  double top = extent + 0.01;
+  while (static_cast<int>(out.size()) < c.items) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 500 && !placed; ++attempt) {
+      ItemState s;
+      s.x = Vec3(ux(rng), uy(rng), extent + 0.01 + u01(rng) * (top - extent - 0.01));
+      const Eigen::Vector4d g(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+      s.q = Eigen::Quaterniond(g[0], g[1], g[2], g[3]).normalized();  // uniform on SO(3)
+      bool ok = true;
+      for (const ItemState& o : out) ok = ok && (o.x - s.x).norm() > 2 * extent + 0.002;
+      if (ok) {
+        out.push_back(s);
+        placed = true;
+      }
+    }
+    if (!placed) top += extent;
+  }
+  return out;
+}
+
+/// One attempt of the §7 strategy on a settled bin: aim, lower, slide, hold, close, lift, hold.
+inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent,
+                             std::mt19937_64& rng) {
+  const TrialConfig& s = c.strategy;
+  // Pile-centred: the hand's centre line through the pile's mean y, tip start_gap in front.
+  double front = 0, ymean = 0;
+  for (int i = 0; i < ow.count(); ++i) {
+    front = std::max(front, ow.state(i).x.x() + extent);
+    ymean += ow.state(i).x.y() / ow.count();
+  }
+  const double yaw = std::numbers::pi;  // fingers point to -x, toward the low wall
+  const Vec3 d(-1, 0, 0);
+  // (a normal distribution needs sigma > 0; sigma 0 draws nothing)
+  const double error =
+      c.aim_sigma > 0 ? std::normal_distribution<double>(0.0, c.aim_sigma)(rng) : 0.0;
+  Vec3 tip(std::min(front + s.start_gap, c.bin_x - 0.01), ymean + error, 0.0);
+  ow.enableHand(true);
+  ow.steps(0.03 / s.speed, [&](double u) {
+    ow.hand.update(tip + Vec3(0, 0, 0.03 * (1 - u)), yaw, 0.0, Vec3(0, 0, -s.speed));
+  });
+  AttemptRecord rec;
+  rec.stop_reason = "distance";
+  const double alpha = ow.w.dt() / (0.01 + ow.w.dt());
+  double travelled = 0, filt = 0;
+  while (travelled < s.slide) {
+    ow.hand.update(tip + d * travelled, yaw, 0.0, d * s.speed);
+    ow.w.step();
+    travelled += s.speed * ow.w.dt();
+    filt += alpha * (-ow.hand.contactForce().dot(d) - filt);
+    rec.peak_force = std::max(rec.peak_force, filt);
+    if (filt >= s.force_limit) {
+      rec.stop_reason = "force";
+      break;
+    }
+    if ((tip + d * travelled).x() < s.wall_stop) {  // finger tip at the low wall
+      rec.stop_reason = "wall";
+      break;
+    }
+  }
+  tip += d * travelled;
+  const double phi_end = detail::closedAngle(s);
+  ow.steps(0.3, [&](double) { ow.hand.update(tip, yaw, 0.0); });
+  ow.steps(0.5,
+           [&](double u) { ow.hand.update(tip, yaw, phi_end * u, Vec3::Zero(), phi_end / 0.5); });
+  ow.steps(0.5, [&](double u) {
+    ow.hand.update(tip + Vec3(0, 0, 0.1 * u), yaw, phi_end, Vec3(0, 0, 0.2));
+  });
+  tip += Vec3(0, 0, 0.1);
+  ow.steps(0.5, [&](double) { ow.hand.update(tip, yaw, phi_end); });
+  return rec;
+}
+
+}  // namespace detail
+
+inline OrderResult runOrder(const OrderConfig& c, std::uint64_t seed) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  OrderResult res;
+  res.seed = seed;
+  const bool clumps = c.object.shape.radii.size() > 1;
+  const ClumpModel model =
+      clumps ? makeClump(c.object.shape, c.object.mass, c.object.name) : ClumpModel{};
+  double extent = 0;
+  for (std::size_t k = 0; k < c.object.shape.radii.size(); ++k)
+    extent = std::max(extent,
+                      (c.object.shape.centers[k] - (clumps ? model.center : Vec3::Zero())).norm() +
+                          c.object.shape.radii[k]);
+  WorldOptions wo;
+  wo.rule = c.strategy.rule;
+  wo.max_impact_speed = 2.5;
+  if (wo.rule == CombineRule::PyBullet) wo.linear_damping = wo.angular_damping = 0.04;
+  const double tilt = c.tilt_deg * std::numbers::pi / 180.0;
+  wo.gravity = 9.81 * Vec3(-std::sin(tilt), 0, -std::cos(tilt));
+  std::mt19937_64 rng(seed);
+  std::vector<detail::ItemState> items = detail::dropItems(c, extent, rng);
+  for (bool first = true; res.placed < c.order && res.attempts < c.max_attempts; first = false) {
+    detail::OrderWorld ow(c, model, wo, items);
+    res.dt = ow.w.dt();
+    ow.settle(first ? 0.3 : 0.2, first ? 3.0 : 1.5);
+    AttemptRecord rec = detail::attempt(c, ow, extent, rng);
+    std::vector<detail::ItemState> next;
+    std::vector<int> held;
+    for (int i = 0; i < ow.count(); ++i)
+      if (ow.lowest(i) > c.hold_height) held.push_back(i);
+    rec.held = static_cast<int>(held.size());
+    rec.placed = rec.held > 0 && res.placed + rec.held <= c.order;
+    for (int i = 0; i < ow.count(); ++i) {
+      const bool is_held = std::find(held.begin(), held.end(), i) != held.end();
+      if (!(rec.placed && is_held)) next.push_back(ow.state(i));
+    }
+    if (rec.placed) res.placed += rec.held;
+    items = std::move(next);
+    ++res.attempts;
+    res.log.push_back(rec);
+    res.sim_time += ow.w.time();
+    res.sphere_steps += ow.w.steps() * static_cast<long>(ow.w.grains().size());
+  }
+  res.complete = res.placed >= c.order;
+  res.remaining = static_cast<int>(items.size());
+  res.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace ece::granular

@@ -1,0 +1,52 @@
+// The bin-picking order of paper §7 (granular/order.hpp): accounting and determinism.
+#include <catch2/catch.hpp>
+
+#include "ece/granular/order.hpp"
+
+using namespace ece::granular;
+
+TEST_CASE("order: placed items, surplus dropped back, ends at N", "[granular][order]") {
+  OrderConfig c;  // 10 tennis balls, order of 4, bin tilted 5 deg
+  for (std::uint64_t seed : {3u, 4u}) {
+    INFO("seed " << seed);
+    const OrderResult r = runOrder(c, seed);
+    REQUIRE(r.complete);
+    CHECK(r.placed == c.order);
+    CHECK(r.attempts == static_cast<int>(r.log.size()));
+    CHECK(r.remaining == c.items - c.order);
+    int placed = 0;
+    for (const AttemptRecord& a : r.log) {
+      // held items are placed exactly when they fit into what the order still needs
+      CHECK(a.placed == (a.held > 0 && placed + a.held <= c.order));
+      if (a.placed) placed += a.held;
+    }
+    CHECK(placed == c.order);
+    CHECK(r.log.back().placed);  // the order ends on the attempt that completes it
+  }
+}
+
+TEST_CASE("order: same seed, same attempts; another seed, another order", "[granular][order]") {
+  OrderConfig c;
+  c.max_attempts = 6;
+  const OrderResult a = runOrder(c, 11), b = runOrder(c, 11), d = runOrder(c, 12);
+  REQUIRE(a.log.size() == b.log.size());
+  for (std::size_t k = 0; k < a.log.size(); ++k) {
+    CHECK(a.log[k].held == b.log[k].held);
+    CHECK(a.log[k].peak_force == b.log[k].peak_force);
+  }
+  CHECK(a.sphere_steps == b.sphere_steps);
+  bool differs = a.log.size() != d.log.size() || a.sphere_steps != d.sphere_steps;
+  CHECK(differs);
+}
+
+TEST_CASE("order: max_attempts bounds an order that cannot be filled", "[granular][order]") {
+  OrderConfig c;
+  c.aim_sigma = 0.0;
+  c.strategy.slide = 0.01;  // the hand never reaches the pile
+  c.max_attempts = 3;
+  const OrderResult r = runOrder(c, 5);
+  CHECK(r.attempts == 3);
+  CHECK_FALSE(r.complete);
+  CHECK(r.placed == 0);
+  CHECK(r.remaining == c.items);
+}
