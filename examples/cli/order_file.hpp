@@ -5,7 +5,8 @@
 //   ece::granular::OrderConfig c = ece::cli::loadOrderFile("data/orders/cylinder.json");
 //
 // Keys (all optional except "object"): object (cylinder, apple, lime, tennis_ball), items (the
-// pile's state M), order (N), max_attempts, tilt_deg, hold_height, aim_sigma, rule, bin {x, y,
+// pile's state M), order (N), max_attempts, tilt_deg, hold_height, aim_sigma, dt (s; 0 = the
+// automatic rule), rule, bin {x, y,
 // wall_height}, strategy and shovel as in a pile file (pile_file.hpp). Read through the bounded
 // reader; refusals name the file, the JSON pointer and the value.
 #pragma once
@@ -23,7 +24,7 @@ inline granular::OrderConfig loadOrderFile(const std::string& path,
   const detail::PileFields f(path);
   f.object(doc, "",
            {"object", "items", "order", "max_attempts", "tilt_deg", "hold_height", "aim_sigma",
-            "rule", "bin", "strategy", "shovel", "note"});
+            "dt", "rule", "bin", "strategy", "shovel", "note"});
   granular::OrderConfig c;
   const auto o = doc.find("object");
   if (o == doc.end()) f.fail("/object", "missing (cylinder, apple, lime or tennis_ball)");
@@ -41,6 +42,7 @@ inline granular::OrderConfig loadOrderFile(const std::string& path,
   f.number(doc, "", "tilt_deg", 0.0, 30.0, c.tilt_deg);
   f.number(doc, "", "hold_height", 0.005, 0.09, c.hold_height);
   f.number(doc, "", "aim_sigma", 0.0, 0.1, c.aim_sigma);
+  f.number(doc, "", "dt", 0.0, 1e-3, c.strategy.dt);  // 0: automatic
   if (doc.contains("rule"))
     c.strategy.rule = f.choice(doc["rule"], "/rule", {"pybullet", "physical"}) == "physical"
                           ? granular::CombineRule::Physical

@@ -46,7 +46,7 @@ struct OrderConfig {
   /// Lateral aim error of each attempt, N(0, aim_sigma) [m]: without it a miss leaves the bin
   /// unchanged and every later attempt repeats it exactly (a robot's placement is not exact).
   double aim_sigma = 0.01;
-  TrialConfig strategy;  ///< speed, slide, force_limit, start_gap, wall_stop, shovel, rule
+  TrialConfig strategy;  ///< speed, slide, force_limit, start_gap, wall_stop, shovel, rule, dt
 };
 
 struct AttemptRecord {
@@ -267,6 +267,7 @@ inline OrderResult runOrder(const OrderConfig& c, std::uint64_t seed) {
   WorldOptions wo;
   wo.rule = c.strategy.rule;
   wo.max_impact_speed = 2.5;
+  wo.dt = c.strategy.dt;  // 0: the automatic rule (convergence runs set it)
   if (wo.rule == CombineRule::PyBullet) wo.linear_damping = wo.angular_damping = 0.04;
   const double tilt = c.tilt_deg * std::numbers::pi / 180.0;
   wo.gravity = 9.81 * Vec3(-std::sin(tilt), 0, -std::cos(tilt));
