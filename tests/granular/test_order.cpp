@@ -25,7 +25,8 @@ TEST_CASE("order: placed items, surplus dropped back, ends at N", "[granular][or
   }
 }
 
-TEST_CASE("order: same seed, same attempts; another seed, another order", "[granular][order]") {
+TEST_CASE("order: same seed gives the same attempts, another seed another order",
+          "[granular][order]") {
   OrderConfig c;
   c.max_attempts = 6;
   const OrderResult a = runOrder(c, 11), b = runOrder(c, 11), d = runOrder(c, 12);
