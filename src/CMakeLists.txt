@@ -7,7 +7,7 @@
 
 # ece::core — the non-template code of geometry, scene, io and workspace, compiled once. Linking
 # it sets ECE_COMPILED_LIBRARY, so the headers only declare those functions (core/config.hpp).
-add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp
+add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp core/sequencing.cpp
                             core/io/urdf_robot.cpp core/io/urdf_bodies.cpp)
 add_library(ece::core ALIAS ece_core)
 # urdfdom is private (no public header names it); a static library still hands it to whoever
@@ -56,7 +56,7 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
   endforeach()
 endforeach()
 
-add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp app/campaign_spec.cpp
+add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp app/sequence_problem.cpp app/campaign_spec.cpp
                            app/campaign_run.cpp app/campaign_report.cpp app/campaign_ompl_log.cpp
                            ${_ece_app_generated})
 add_library(ece::app ALIAS ece_app)
