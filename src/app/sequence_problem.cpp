@@ -38,9 +38,11 @@ SequenceReport sequenceProblem(const scene::Problem& problem,
     r.searches = sp.searches;
     r.disabled = static_cast<int>(sp.disabled.size());
     for (const auto& b : robot.bodies()) r.body_names.push_back(b.name);
-    for (int v : sp.pi.nodes) r.labels.push_back(sequencing::nodeLabel(r.graph, v, problem.scene, robot.bodies()));
+    for (int v : sp.pi.nodes)
+      r.labels.push_back(sequencing::nodeLabel(r.graph, v, problem.scene, robot.bodies()));
     for (int e : sp.pi.edges)
-      r.policies.push_back(std::string(sequencing::edgePolicyName(r.graph.edges[static_cast<std::size_t>(e)].policy)));
+      r.policies.push_back(std::string(
+          sequencing::edgePolicyName(r.graph.edges[static_cast<std::size_t>(e)].policy)));
     r.plan_json = sequencing::sequencePlanJson(sp, r.graph, problem.scene, robot.bodies(), task);
     r.plan_json["robot"] = problem.robot.type;
     r.plan_json["problem"] = problem.name;

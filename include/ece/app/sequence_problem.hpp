@@ -4,7 +4,8 @@
 // Usage (link ece::app):
 //   auto problem = ece::io::loadProblem("data/problems/wam_wall.json");
 //   ece::app::SequenceReport r = ece::app::sequenceProblem(problem, {});
-//   if (r.plan.found) write(r.plan_json.dump(2));   // then app::executePlan(problem, r.plan_json, o)
+//   if (r.plan.found) write(r.plan_json.dump(2));   // then app::executePlan(problem, r.plan_json,
+//   o)
 //
 // The graph is built in the problem's scene with its robot, sensor and step (sequencing/
 // build_graph.hpp); Π is searched and simulated nominally with the problem's policies and zero
@@ -24,12 +25,12 @@ namespace ece::app {
 
 struct SequenceReport {
   sequencing::EceGraph graph;
-  sequencing::Sequence pi;   ///< the Π finally kept (found: every edge executes nominally)
-  std::vector<std::string> labels;        ///< of Π's nodes
-  std::vector<std::string> policies;      ///< of Π's edges
-  std::vector<std::string> body_names;    ///< the robot's bodies, for labels and pictures
-  planning::Json plan_json;               ///< the plan (status TIMEOUT when no Π)
-  planning::Json graph_json;              ///< the whole graph
+  sequencing::Sequence pi;          ///< the Π finally kept (found: every edge executes nominally)
+  std::vector<std::string> labels;  ///< of Π's nodes
+  std::vector<std::string> policies;    ///< of Π's edges
+  std::vector<std::string> body_names;  ///< the robot's bodies, for labels and pictures
+  planning::Json plan_json;             ///< the plan (status TIMEOUT when no Π)
+  planning::Json graph_json;            ///< the whole graph
   int searches = 0;
   int disabled = 0;
   double build_seconds = 0.0;   ///< graph construction (wall clock)

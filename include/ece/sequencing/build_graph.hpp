@@ -9,8 +9,9 @@
 // sample nearest where that body is at the goal: the body placed on the plane (placement.hpp)
 // must classify as Contact through that body on that obstacle and nothing else (the body at the
 // manifold is collision-free except at its sensors, inside the joint limits, no self-contact), and
-// some standoff back along n it must be free, with a clear line onto the face. Per concave edge and pair of sensor bodies on one link,
-// the configuration touching both planes, seeded from the face node; same checks.
+// some standoff back along n it must be free, with a clear line onto the face. Per concave edge and
+// pair of sensor bodies on one link, the configuration touching both planes, seeded from the face
+// node; same checks.
 //
 // Edges and their uncertainty term u (m), for the sensor's position (gain-error σ: a motion of
 // length L spreads the position by σ·L in every direction no contact constrains):
@@ -48,11 +49,14 @@ struct SequencingTask {
 
 struct SequencingSettings {
   ManifoldSettings manifolds;
-  double lambda = 10.0;    ///< weight of the uncertainty term (1 cm of spread = 10 cm of path)
+  double lambda = 10.0;  ///< weight of the uncertainty term (1 cm of spread = 10 cm of path)
   /// m: the approach configuration off each face, the first of these whose straight joint
   /// lines from the start and onto the face are clear (a deep recess needs a longer approach).
   std::vector<double> standoffs = {0.05, 0.1, 0.2, 0.3};
-  int candidates = 12;     ///< samples tried per (region, body), nearest the goal first
+  int candidates = 12;  ///< samples tried per (region, body), nearest the goal first
+  /// m a node's contact keeps from its region's border (capped at the region's half-width), so
+  /// that the spread of the guarded move onto it stays on it (the WAM's 0.2 m recess window).
+  double border_clearance = 0.075;
 };
 
 template <class Ctx>

@@ -34,7 +34,8 @@ bool lineClear(const Ctx& ctx, const typename Ctx::Configuration& a,
     const auto q = (a + d * t).eval();
     if (ctx.detector().classify(q, c) == sensing::ContactStatus::Invalid) return false;
     for (const auto& p : c)
-      if (!(pairIn(at_a, p) && t * len <= escape) && !(pairIn(at_b, p) && (1 - t) * len <= 4 * step))
+      if (!(pairIn(at_a, p) && t * len <= escape) &&
+          !(pairIn(at_b, p) && (1 - t) * len <= 4 * step))
         return false;
   }
   return true;
@@ -46,7 +47,10 @@ template <class Ctx>
 bool touchesOnly(const Ctx& ctx, const typename Ctx::Configuration& q,
                  const std::vector<FaceRegion>& regions,
                  std::initializer_list<std::pair<int, int>> body_region, belief::ContactList& c) {
-  if (ctx.detector().classify(q, c) != sensing::ContactStatus::Contact) return false;
+  // Touching within the margin, never overlapping (a finger inside the block also "touches").
+  if (ctx.detector().classify(q, c) != sensing::ContactStatus::Contact ||
+      ctx.detector().penetrates(q))
+    return false;
   auto on = [&](const belief::ContactPoint& p, int r) {
     const FaceRegion& fr = regions[static_cast<std::size_t>(r)];
     return p.obstacle == fr.obstacle &&
@@ -61,6 +65,14 @@ bool touchesOnly(const Ctx& ctx, const typename Ctx::Configuration& q,
                      [&](const auto& p) { return p.body == e.first && on(p, e.second); }))
       return false;
   return true;
+}
+
+/// Where a body touches a plane of normal n: the middle of its lowest feature along −n (a box's
+/// face centre, a sphere's lowest point), the body centre moved onto its lowest level.
+inline geometry::Vec3 contactFeature(const geometry::Shape& shape, const geometry::Pose& X,
+                                     const geometry::Vec3& n) {
+  const geometry::Vec3 c = X.translation();
+  return c + n * n.dot(policy::supportPoint(shape, X, n) - c);
 }
 
 template <class Cfg>
@@ -131,61 +143,100 @@ EceGraph buildEceGraph(const Ctx& ctx, const SequencingTask<typename Ctx::Robot>
     const FaceRegion& fr = g.regions[static_cast<std::size_t>(r)];
     for (int b : sensors) {
       const auto& body = bodies[static_cast<std::size_t>(b)];
-      const geometry::Vec3 at_goal_pt = policy::supportPoint(
+      const geometry::Vec3 at_goal_pt = detail::contactFeature(
           body.shape, ctx.bodyPoses(task.goal)[static_cast<std::size_t>(b)], fr.normal);
+      // Depth of a point in the region: its distance from the border of the samples' extent
+      // in the plane (exact for the rectangular windows and walls of the bundled scenes).
+      const geometry::Vec3 t1 = fr.normal.unitOrthogonal(), t2 = fr.normal.cross(t1);
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+      for (const auto& x : fr.samples) {
+        const Eigen::Vector2d y(t1.dot(x), t2.dot(x));
+        lo = lo.cwiseMin(y);
+        hi = hi.cwiseMax(y);
+      }
+      auto depth = [&](const geometry::Vec3& x) {
+        double d = 1e300;
+        const Eigen::Vector2d y(t1.dot(x), t2.dot(x));
+        for (int k = 0; k < 2; ++k)
+          if (hi[k] - lo[k] > 1e-9) d = std::min({d, y[k] - lo[k], hi[k] - y[k]});
+        return d + 0.5 * fr.spacing;
+      };
+      double deepest = 0.0;
+      for (const auto& x : fr.samples) deepest = std::max(deepest, depth(x));
+      const double need = std::min(settings.border_clearance, deepest);
       std::vector<int> order(fr.samples.size());
       std::iota(order.begin(), order.end(), 0);
+      std::erase_if(order, [&](int x) {
+        return depth(fr.samples[static_cast<std::size_t>(x)]) < need - 1e-9;
+      });
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
         return (fr.samples[static_cast<std::size_t>(x)] - at_goal_pt).squaredNorm() <
                (fr.samples[static_cast<std::size_t>(y)] - at_goal_pt).squaredNorm();
       });
+      const geometry::Aabb box = geometry::aabb(body.shape, geometry::Pose::Identity());
+      const double slack = fr.spacing + 0.5 * (box.max - box.min).norm();
+      // A placement is a node when it touches only this region (its contact within the body's
+      // size of a sample: the floor left of a block is not the floor right of it) and some
+      // standoff gives a free approach with a clear line onto the face.
+      auto tryPlace = [&](const std::optional<Cfg>& on) {
+        if (!on || !detail::touchesOnly(ctx, *on, g.regions, {{b, r}}, c)) return false;
+        geometry::Vec3 touch = geometry::Vec3::Zero();
+        for (const auto& x : c)
+          if (x.body == b) touch = x.point;
+        const bool inside = std::any_of(fr.samples.begin(), fr.samples.end(), [&](const auto& x) {
+          return (flat(x) - flat(touch)).norm() <= slack;
+        });
+        if (!inside || depth(touch) < need - 1e-9) return false;
+        const geometry::Vec3 local = ctx.linkPose(*on, body.link).inverse() * bodyAt(*on, b);
+        std::optional<Cfg> qa;
+        bool from_start = false;
+        belief::ContactList none;
+        for (double h : settings.standoffs) {
+          Cfg qh = *on;
+          if (!movePoint(ctx, qh, body.link, local, bodyAt(*on, b) + h * fr.normal) ||
+              ctx.detector().classify(qh, c) != sensing::ContactStatus::Free ||
+              !detail::lineClear(ctx, qh, *on, none, none))
+            continue;
+          const bool clear = detail::lineClear(ctx, task.start, qh, at_start, none);
+          if (!qa || clear) qa = qh;
+          if (clear) {
+            from_start = true;
+            break;
+          }
+        }
+        if (!qa) return false;
+        Node n;
+        n.region[0] = r;
+        n.body[0] = b;
+        n.point = flat(touch);
+        n.normal = fr.normal;
+        n.free_dims = g.dims - 1;
+        n.q = detail::dyn(*on);
+        n.approach = detail::dyn(*qa);
+        n.from_start = from_start;
+        face_node[faceKey(r, b)] = g.addNode(std::move(n));
+        return true;
+      };
+      // First the goal (then the start) moved along n onto the plane: the node nearest the goal.
       bool placed = false;
-      // Tries at growing ranks 0, 1, 2, 3, 5, 8, ...: near the goal first, then spread out.
-      for (int t = 0, rank = 0, prev = 1; t < settings.candidates && !placed &&
-                                          rank < static_cast<int>(order.size());
-           ++t) {
-        const geometry::Vec3& p = fr.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(rank)])];
+      for (const Cfg& seed : seeds)
+        if (!placed)
+          placed = tryPlace(placeOnPlanes(ctx, seed, {{b, fr.normal, fr.plane_point}}, gap));
+      // Then samples at growing ranks 0, 1, 2, 3, 5, 8, ... of their distance from where the
+      // body's contact feature is at the goal.
+      for (int t = 0, rank = 0, prev = 1;
+           t < settings.candidates && !placed && rank < static_cast<int>(order.size()); ++t) {
+        const geometry::Vec3& p =
+            fr.samples[static_cast<std::size_t>(order[static_cast<std::size_t>(rank)])];
         for (const Cfg& seed : seeds) {
           Cfg q = seed;
           const geometry::Pose Xb = ctx.bodyPoses(q)[static_cast<std::size_t>(b)];
-          const geometry::Vec3 sp = policy::supportPoint(body.shape, Xb, fr.normal);
+          const geometry::Vec3 sp = detail::contactFeature(body.shape, Xb, fr.normal);
           const geometry::Vec3 local = ctx.linkPose(q, body.link).inverse() * Xb.translation();
           if (!movePoint(ctx, q, body.link, local, Xb.translation() + (p - sp) + gap * fr.normal))
             continue;
-          const auto on = placeOnPlanes(ctx, q, {{b, fr.normal, fr.plane_point}}, gap);
-          if (!on || !detail::touchesOnly(ctx, *on, g.regions, {{b, r}}, c)) continue;
-          // The first standoff whose approach is free with clear lines from the start and onto
-          // the face; else the first with a clear line onto the face (no edge from the start).
-          std::optional<Cfg> qa;
-          bool from_start = false;
-          belief::ContactList none;
-          for (double h : settings.standoffs) {
-            Cfg qh = *on;
-            if (!movePoint(ctx, qh, body.link, local, bodyAt(*on, b) + h * fr.normal) ||
-                ctx.detector().classify(qh, c) != sensing::ContactStatus::Free ||
-                !detail::lineClear(ctx, qh, *on, none, none))
-              continue;
-            const bool clear = detail::lineClear(ctx, task.start, qh, at_start, none);
-            if (!qa || clear) qa = qh;
-            if (clear) {
-              from_start = true;
-              break;
-            }
-          }
-          if (!qa) continue;
-          Node n;
-          n.region[0] = r;
-          n.body[0] = b;
-          n.point = flat(policy::supportPoint(
-              body.shape, ctx.bodyPoses(*on)[static_cast<std::size_t>(b)], fr.normal));
-          n.normal = fr.normal;
-          n.free_dims = g.dims - 1;
-          n.q = detail::dyn(*on);
-          n.approach = detail::dyn(*qa);
-          n.from_start = from_start;
-          face_node[faceKey(r, b)] = g.addNode(std::move(n));
-          placed = true;
-          break;
+          if ((placed = tryPlace(placeOnPlanes(ctx, q, {{b, fr.normal, fr.plane_point}}, gap))))
+            break;
         }
         const int next = rank + prev;
         prev = rank == 0 ? 1 : rank;
@@ -217,9 +268,9 @@ EceGraph buildEceGraph(const Ctx& ctx, const SequencingTask<typename Ctx::Robot>
                 ctx, qf, {{ba, ra.normal, ra.plane_point}, {bb, rb.normal, rb.plane_point}}, gap);
             if (!q || !detail::touchesOnly(ctx, *q, g.regions, {{ba, ce.a}, {bb, ce.b}}, c))
               continue;
-            const geometry::Vec3 s = policy::supportPoint(
-                bodies[static_cast<std::size_t>(ba)].shape,
-                ctx.bodyPoses(*q)[static_cast<std::size_t>(ba)], ra.normal);
+            const geometry::Vec3 s =
+                policy::supportPoint(bodies[static_cast<std::size_t>(ba)].shape,
+                                     ctx.bodyPoses(*q)[static_cast<std::size_t>(ba)], ra.normal);
             Node n;
             n.kind = NodeKind::Edge;
             n.region = {ce.a, ce.b};
@@ -247,7 +298,8 @@ EceGraph buildEceGraph(const Ctx& ctx, const SequencingTask<typename Ctx::Robot>
     if (n.kind == NodeKind::Face && n.from_start) {
       const Cfg qa = n.approach;
       const int b = n.body[0];
-      const double L = (bodyAt(qa, b) - bodyAt(task.start, b)).norm() + (bodyAt(qa, b) - bodyAt(qv, b)).norm();
+      const double L =
+          (bodyAt(qa, b) - bodyAt(task.start, b)).norm() + (bodyAt(qa, b) - bodyAt(qv, b)).norm();
       const double u = sigma * L * n.free_dims;
       g.addEdge({EceGraph::kStart, v, EdgePolicy::GuardedMove, -1, L, u, cost(L, u)});
     }
@@ -255,7 +307,8 @@ EceGraph buildEceGraph(const Ctx& ctx, const SequencingTask<typename Ctx::Robot>
     ctx.detector().classify(qv, at_v);
     // A face the goal touches too: slide on it to the goal (the normal stays collapsed).
     if (n.kind == NodeKind::Face &&
-        belief::hasPair(at_goal, n.body[0], g.regions[static_cast<std::size_t>(n.region[0])].obstacle)) {
+        belief::hasPair(at_goal, n.body[0],
+                        g.regions[static_cast<std::size_t>(n.region[0])].obstacle)) {
       const double L = (toolAt(task.goal) - toolAt(qv)).norm();
       const double u = sigma * L * n.free_dims + s0 * n.free_dims;
       g.addEdge({v, EceGraph::kGoal, EdgePolicy::Slide, n.region[0], L, u, cost(L, u)});

@@ -18,8 +18,8 @@
 
 #include <Eigen/Core>
 #include <array>
-#include <span>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,8 +44,8 @@ struct Node {
   std::array<int, 2> body = {-1, -1};
   geometry::Vec3 point = geometry::Vec3::Zero();   ///< contact point (Start, Goal: sensor centre)
   geometry::Vec3 normal = geometry::Vec3::Zero();  ///< of the contact wrench; zero in free space
-  int free_dims = 0;    ///< directions of the sensor's position no contact constrains
-  Eigen::VectorXd q;    ///< a configuration at the manifold: valid, touching only with sensors
+  int free_dims = 0;         ///< directions of the sensor's position no contact constrains
+  Eigen::VectorXd q;         ///< a configuration at the manifold: valid, touching only with sensors
   Eigen::VectorXd approach;  ///< Face: free configuration a standoff off the face along n
   bool from_start = false;   ///< Face: the joint line from the start to `approach` is clear
 };

@@ -25,11 +25,11 @@
 namespace ece::sequencing {
 
 struct ManifoldSettings {
-  double spacing = 0.025;       ///< m between samples (coarser on faces longer than the cap)
-  int max_samples = 40;         ///< per face axis
-  bool planar = false;          ///< sample the in-plane edge only, at planar_height
-  double planar_height = 0.0;   ///< z of the robot's plane (the gripper's tool height)
-  double parallel_cos = 0.95;   ///< |n_a·n_b| above this: parallel planes never meet
+  double spacing = 0.025;      ///< m between samples (coarser on faces longer than the cap)
+  int max_samples = 40;        ///< per face axis
+  bool planar = false;         ///< sample the in-plane edge only, at planar_height
+  double planar_height = 0.0;  ///< z of the robot's plane (the gripper's tool height)
+  double parallel_cos = 0.95;  ///< |n_a·n_b| above this: parallel planes never meet
 };
 
 /// One contact manifold on one surface: the exposed samples of one connected region.

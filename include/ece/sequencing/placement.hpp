@@ -40,7 +40,8 @@ bool movePoint(const Ctx& ctx, typename Ctx::Configuration& q, int link, geometr
     geometry::Vec3 e = target - x;
     if constexpr (R::kPlanar) e.z() = 0.0;
     if (e.norm() < 1e-6) return true;
-    const Eigen::Matrix<double, 3, R::kDof> J = ctx.robot().jacobian(q, link, x).template topRows<3>();
+    const Eigen::Matrix<double, 3, R::kDof> J =
+        ctx.robot().jacobian(q, link, x).template topRows<3>();
     const geometry::Mat3 A = J * J.transpose() + 1e-6 * geometry::Mat3::Identity();
     typename Ctx::Configuration dq = J.transpose() * A.ldlt().solve(e);
     const double len = dq.norm();
@@ -52,9 +53,10 @@ bool movePoint(const Ctx& ctx, typename Ctx::Configuration& q, int link, geometr
 
 /// A configuration near `seed` meeting every constraint (one or two), or nullopt.
 template <class Ctx>
-std::optional<typename Ctx::Configuration> placeOnPlanes(
-    const Ctx& ctx, typename Ctx::Configuration seed, const std::vector<PlaneConstraint>& cs,
-    double gap) {
+std::optional<typename Ctx::Configuration> placeOnPlanes(const Ctx& ctx,
+                                                         typename Ctx::Configuration seed,
+                                                         const std::vector<PlaneConstraint>& cs,
+                                                         double gap) {
   if (cs.empty() || cs.size() > 2) return std::nullopt;
   const auto bodies = ctx.robot().bodies();
   const int link = bodies[static_cast<std::size_t>(cs[0].body)].link;
@@ -82,8 +84,10 @@ std::optional<typename Ctx::Configuration> placeOnPlanes(
       shift = x * cs[0].normal + y * cs[1].normal;
     }
     const geometry::Pose X = ctx.linkPose(q, link);
-    const geometry::Vec3 local = X.inverse() * poses[static_cast<std::size_t>(cs[0].body)].translation();
-    if (!movePoint(ctx, q, link, local, poses[static_cast<std::size_t>(cs[0].body)].translation() + shift))
+    const geometry::Vec3 local =
+        X.inverse() * poses[static_cast<std::size_t>(cs[0].body)].translation();
+    if (!movePoint(ctx, q, link, local,
+                   poses[static_cast<std::size_t>(cs[0].body)].translation() + shift))
       return std::nullopt;
   }
   return std::nullopt;

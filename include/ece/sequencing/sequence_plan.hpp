@@ -2,9 +2,9 @@
 // nominally, written as the plan JSON the planners write (so `ece execute` runs it).
 //
 // Usage:
-//   ece::policy::SimulationContext<R, ece::policy::PaperNoise<R::kDof>> nominal(robot, scene, {}, s);
-//   auto sp = ece::sequencing::planSequence(nominal, sensor, graph, task);   // Π, repaired
-//   if (sp.found) json = ece::sequencing::sequencePlanJson(sp, graph, scene, robot.bodies(), task);
+//   ece::policy::SimulationContext<R, ece::policy::PaperNoise<R::kDof>> nominal(robot, scene, {},
+//   s); auto sp = ece::sequencing::planSequence(nominal, sensor, graph, task);   // Π, repaired if
+//   (sp.found) json = ece::sequencing::sequencePlanJson(sp, graph, scene, robot.bodies(), task);
 //
 // Each edge of Π becomes its actions (Start → face: connect to the approach, then a guarded move
 // along −n; face → edge: a guarded slide; → Goal: a connect), with the contact observation the
@@ -28,10 +28,10 @@ struct SequencePlan {
   bool found = false;
   Sequence pi;
   std::vector<policy::Action<R>> actions;
-  std::vector<policy::StopEvent> events;        ///< nominal end of each action
+  std::vector<policy::StopEvent> events;             ///< nominal end of each action
   std::vector<nlohmann::ordered_json> observations;  ///< nominal observation after each action
-  std::vector<int> action_edge;                 ///< the edge of Π each action realises
-  std::vector<int> disabled;                    ///< edges found infeasible, in the order found
+  std::vector<int> action_edge;                      ///< the edge of Π each action realises
+  std::vector<int> disabled;                         ///< edges found infeasible, in the order found
   int searches = 0;
 };
 

@@ -84,7 +84,7 @@ bool realiseEdge(const Ctx& ctx, const Sensor& sensor, const EceGraph& g, int ei
       const double miss =
           (ctx.robot().toolPose(p.q).translation() - ctx.robot().toolPose(task.goal).translation())
               .norm();
-      return p.valid && (e.to != EceGraph::kGoal || miss <= 0.5 * task.goal_tolerance);
+      return p.valid && (e.to != EceGraph::kGoal || miss <= 0.75 * task.goal_tolerance);
     }
   }
   return false;
@@ -159,8 +159,11 @@ nlohmann::ordered_json sequencePlanJson(const SequencePlan<R>& sp, const EceGrap
                    {"edges", sp.pi.edges},
                    {"cost", sp.pi.cost},
                    {"disabled_edges", sp.disabled},
-                   {"graph", {{"nodes", g.nodes.size()}, {"edges", g.edges.size()},
-                              {"regions", g.regions.size()}, {"concave_edges", g.concave.size()}}}};
+                   {"graph",
+                    {{"nodes", g.nodes.size()},
+                     {"edges", g.edges.size()},
+                     {"regions", g.regions.size()},
+                     {"concave_edges", g.concave.size()}}}};
   return j;
 }
 

@@ -39,8 +39,8 @@ inline std::string drawSequence(const scene::Problem& p, const app::SequenceRepo
         c.line(g.nodes[static_cast<std::size_t>(e.from)].point,
                g.nodes[static_cast<std::size_t>(e.to)].point, style("none", "#9e9e9e", 0.5, 0.6));
       for (const auto& n : g.nodes) {
-        const char* colour = n.kind == sequencing::NodeKind::Face   ? "#1565c0"
-                             : n.kind == sequencing::NodeKind::Edge ? "#6a1b9a"
+        const char* colour = n.kind == sequencing::NodeKind::Face    ? "#1565c0"
+                             : n.kind == sequencing::NodeKind::Edge  ? "#6a1b9a"
                              : n.kind == sequencing::NodeKind::Start ? "#1a7f37"
                                                                      : "#c62828";
         c.circle(n.point, 0.0, style(colour, "none"), 2.5);

@@ -17,19 +17,21 @@ ECE_INLINE std::string_view edgePolicyName(EdgePolicy p) {
 }
 
 namespace detail {
-inline nlohmann::ordered_json vec3Json(const geometry::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline nlohmann::ordered_json vec3Json(const geometry::Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 }  // namespace detail
 
 ECE_INLINE std::string nodeLabel(const EceGraph& g, int node, const scene::Scene& scene,
                                  std::span<const robot::Body> bodies) {
   const Node& n = g.nodes[static_cast<std::size_t>(node)];
-  if (n.kind == NodeKind::Start || n.kind == NodeKind::Goal) return std::string(nodeKindName(n.kind));
+  if (n.kind == NodeKind::Start || n.kind == NodeKind::Goal)
+    return std::string(nodeKindName(n.kind));
   auto part = [&](int k) {
     const int r = n.region[static_cast<std::size_t>(k)];
     const FaceRegion& fr = g.regions[static_cast<std::size_t>(r)];
-    return scene.surfaces()[static_cast<std::size_t>(fr.surface)].name + " #" +
-           std::to_string(r) + " by " +
-           bodies[static_cast<std::size_t>(n.body[static_cast<std::size_t>(k)])].name;
+    return scene.surfaces()[static_cast<std::size_t>(fr.surface)].name + " #" + std::to_string(r) +
+           " by " + bodies[static_cast<std::size_t>(n.body[static_cast<std::size_t>(k)])].name;
   };
   if (n.kind == NodeKind::Face) return "face " + part(0);
   return "edge " + part(0) + " | " + part(1);
