@@ -10,11 +10,11 @@
 // covered by other obstacles, and that part may fall apart (a wall behind two blocks). Each face
 // is sampled on a grid (a line at the robot's height in a planar scene), pushed 1e-4 outward; the
 // samples outside every other obstacle, joined 4-neighbour-wise, are its regions: one contact
-// manifold each. Two regions meet in a concave edge (a floor and the wall standing on it) when
-// their planes cross, each region's centroid lies in front of the other's plane, and samples of
-// the two come within a grid spacing of each other near that line; a convex edge (two faces of
-// one box) is not a contact-preserving transition for a point sensor: sliding over it loses
-// contact.
+// manifold each. Two regions meet in a concave edge (a floor and the block standing on it) when
+// their planes cross and each has samples within a grid step of the other's plane, in front of
+// it, that lie within a grid step of each other. At a convex edge (two faces of one box) the
+// border samples lie behind the other face's plane: sliding over it loses contact, so it is no
+// contact-preserving transition for a point sensor.
 #pragma once
 
 #include <vector>

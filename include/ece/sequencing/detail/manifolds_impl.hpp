@@ -119,18 +119,20 @@ ECE_INLINE std::vector<ConcaveEdge> concaveEdges(const std::vector<FaceRegion>& 
                        &rb = regions[static_cast<std::size_t>(b)];
       if (std::abs(ra.normal.dot(rb.normal)) > s.parallel_cos) continue;
       const double tol = 0.75 * std::max(ra.spacing, rb.spacing) + 1e-6;
-      // Concave: each region lies in front of the other's plane (a convex box edge: behind,
-      // by half a face; a recess's side, 5 cm deep, in front by half its depth).
-      if (rb.normal.dot(ra.centroid - rb.plane_point) <= 1e-6 ||
-          ra.normal.dot(rb.centroid - ra.plane_point) <= 1e-6)
-        continue;
+      // Samples of each region next to the other's plane, on its front side. At a concave edge
+      // (a block on the floor) both regions have them; at a convex one (two faces of one box)
+      // each region's border samples lie behind the other's plane, half a grid step in.
       near_a.clear();
       near_b.clear();
-      for (const auto& p : ra.samples)
-        if (std::abs(rb.normal.dot(p - rb.plane_point)) <= tol) near_a.push_back(&p);
+      for (const auto& p : ra.samples) {
+        const double d = rb.normal.dot(p - rb.plane_point);
+        if (d > 0.0 && d <= tol) near_a.push_back(&p);
+      }
       if (near_a.empty()) continue;
-      for (const auto& p : rb.samples)
-        if (std::abs(ra.normal.dot(p - ra.plane_point)) <= tol) near_b.push_back(&p);
+      for (const auto& p : rb.samples) {
+        const double d = ra.normal.dot(p - ra.plane_point);
+        if (d > 0.0 && d <= tol) near_b.push_back(&p);
+      }
       // The matched samples of a: within about a grid step of some sample of b.
       geometry::Vec3 sum = geometry::Vec3::Zero();
       int matched = 0;

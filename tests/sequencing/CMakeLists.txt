@@ -1,0 +1,3 @@
+ece_add_test(sequencing_graph test_ece_graph.cpp)
+ece_add_test(sequencing_search test_search.cpp)
+ece_add_test(sequencing_problems test_sequence_problems.cpp)
