@@ -37,6 +37,17 @@ ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/
 ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
 ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected campaign, check" fly)
 
+# ECE sequencing (docs/sequencing.md): bad input names the file; no sequence exits 3; Π of
+# wam_wall executed 1000 times through `ece execute` reaches the goal in >= 0.9 of them.
+ece_cli_expect(sequence_missing_file 2 "/nonexistent.json: cannot open" sequence /nonexistent.json)
+ece_cli_expect(sequence_malformed 2 "malformed.json.*line 2" sequence ${B}/malformed.json)
+ece_cli_expect(sequence_none 3 "gripper_maze.json: no ECE sequence reaches the goal" sequence ${P}/gripper_maze.json)
+add_test(NAME cli:sequence_execute_wam_wall
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ece_cli> -DPROBLEM=${P}/wam_wall.json
+                 -DTRIALS=1000 -DMIN_RATE=0.9 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/sequence_execute
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sequence_execute.cmake)
+set_tests_properties(cli:sequence_execute_wam_wall PROPERTIES TIMEOUT 300)
+
 # Campaigns (docs/campaigns.md): a bad spec names the field; a SIGKILLed campaign resumes to the
 # results of an uninterrupted one (campaign_kill.sh).
 ece_cli_expect(campaign_unknown_planner 2 "campaign_bad_planner.json: /planners/1: unknown planner \"rrtstar\"" campaign list ${B}/campaign_bad_planner.json)
