@@ -7,7 +7,7 @@ function(ece_add_bench name)
   target_compile_definitions(bench_${name} PRIVATE ECE_DATA_DIR="${ECE_DATA_DIR}")
 endfunction()
 
-foreach(area geometry robot scene planning ompl workspace granular)
+foreach(area geometry robot scene planning ompl workspace sequencing granular)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

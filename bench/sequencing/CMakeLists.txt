@@ -1,0 +1,1 @@
+ece_add_bench(sequencing bench_sequencing.cpp)
