@@ -16,6 +16,8 @@
 // Edges and their uncertainty term u (m), for the sensor's position (gain-error σ: a motion of
 // length L spreads the position by σ·L in every direction no contact constrains):
 //   Start → face   connect to the approach, guarded move along −n   u = σ·L·(D − 1)
+//                  (only when 2·s_0/√D + σ·L, the belief's spread along the face, fits within
+//                  the node's distance from the region's border: every particle lands on it)
 //   face → edge    guarded slide on the face into the edge          u = σ·L·max(D − 2, 0)
 //   v → Goal       connect                                          u = σ·L·D + s_0·free(v)
 //   Start → Goal   connect                                          u = σ·L·D + s_0·D

@@ -48,6 +48,7 @@ struct Node {
   Eigen::VectorXd q;         ///< a configuration at the manifold: valid, touching only with sensors
   Eigen::VectorXd approach;  ///< Face: free configuration a standoff off the face along n
   bool from_start = false;   ///< Face: the joint line from the start to `approach` is clear
+  double depth = 0.0;        ///< Face: m from its contact to the region's border
 };
 
 struct Edge {

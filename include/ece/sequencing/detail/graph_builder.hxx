@@ -191,6 +191,11 @@ struct GraphBuilder {
       return (flat(x) - flat(touch)).norm() <= slack;
     });
     if (!inside || depth(touch) < need - 1e-9) return false;
+    // How far the belief may drift along the face and still land on it: measured from the
+    // middle of the touching feature (a finger's side touches along its length; the collision
+    // core reports one corner of it).
+    const double deep = depth(
+        contactFeature(body.shape, ctx.bodyPoses(*on)[static_cast<std::size_t>(b)], fr.normal));
     const geometry::Vec3 local = ctx.linkPose(*on, body.link).inverse() * bodyAt(*on, b);
     std::optional<Cfg> qa;
     bool from_start = false;
@@ -214,6 +219,7 @@ struct GraphBuilder {
     n.q = dyn(*on);
     n.approach = dyn(*qa);
     n.from_start = from_start;
+    n.depth = deep;
     faceNode(r, b) = g.addNode(std::move(n));
     return true;
   }
@@ -330,7 +336,11 @@ struct GraphBuilder {
         const double L =
             (bodyAt(qa, b) - bodyAt(task.start, b)).norm() + (bodyAt(qa, b) - bodyAt(qv, b)).norm();
         const double u = sigma * L * n.free_dims;
-        g.addEdge({EceGraph::kStart, v, EdgePolicy::GuardedMove, -1, L, u, cost(L, u)});
+        // Conformant only when the whole start belief lands on the manifold: its spread along
+        // the face (2σ per direction, as b_0 is truncated, plus the motion's) within the depth.
+        const double spread = 2.0 * s0 / std::sqrt(static_cast<double>(g.dims)) + sigma * L;
+        if (spread <= n.depth)
+          g.addEdge({EceGraph::kStart, v, EdgePolicy::GuardedMove, -1, L, u, cost(L, u)});
       }
       ctx.detector().classify(qv, at_v);
       const double L = (toolAt(task.goal) - toolAt(qv)).norm();

@@ -118,7 +118,9 @@ ECE_INLINE std::vector<ConcaveEdge> concaveEdges(const std::vector<FaceRegion>& 
       const FaceRegion &ra = regions[static_cast<std::size_t>(a)],
                        &rb = regions[static_cast<std::size_t>(b)];
       if (std::abs(ra.normal.dot(rb.normal)) > s.parallel_cos) continue;
-      const double tol = 0.75 * std::max(ra.spacing, rb.spacing) + 1e-6;
+      // A face sunk into its neighbour (a block 1.6 cm into the floor) has its first exposed
+      // sample up to 1.5 grid steps from the neighbour's plane.
+      const double tol = 1.5 * std::max(ra.spacing, rb.spacing) + 1e-6;
       // Samples of each region next to the other's plane, on its front side. At a concave edge
       // (a block on the floor) both regions have them; at a convex one (two faces of one box)
       // each region's border samples lie behind the other's plane, half a grid step in.
