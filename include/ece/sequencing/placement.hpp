@@ -15,6 +15,7 @@
 #pragma once
 
 #include <Eigen/Cholesky>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -35,17 +36,24 @@ bool movePoint(const Ctx& ctx, typename Ctx::Configuration& q, int link, geometr
                geometry::Vec3 target) {
   using R = typename Ctx::Robot;
   const auto lo = ctx.robot().lowerLimits(), hi = ctx.robot().upperLimits();
+  double last = std::numeric_limits<double>::infinity();
   for (int it = 0; it < 100; ++it) {
     const geometry::Vec3 x = ctx.linkPose(q, link) * local;
     geometry::Vec3 e = target - x;
     if constexpr (R::kPlanar) e.z() = 0.0;
-    if (e.norm() < 1e-6) return true;
+    const double err = e.norm();
+    if (err < 1e-6) return true;
+    // Stuck (a target beyond the limits, a singular arm): damped steps shrink the error by far
+    // more than 1 % per step while they can reach it.
+    if (err > 0.99 * last) return false;
+    last = err;
     const Eigen::Matrix<double, 3, R::kDof> J =
         ctx.robot().jacobian(q, link, x).template topRows<3>();
     const geometry::Mat3 A = J * J.transpose() + 1e-6 * geometry::Mat3::Identity();
     typename Ctx::Configuration dq = J.transpose() * A.ldlt().solve(e);
     const double len = dq.norm();
-    if (len > 0.2) dq *= 0.2 / len;  // keep each step inside the linearisation
+    // Keep an arm's step inside the linearisation; a planar Cartesian robot's is exact.
+    if (!R::kPlanar && len > 0.2) dq *= 0.2 / len;
     q = (q + dq).cwiseMax(lo).cwiseMin(hi);
   }
   return false;

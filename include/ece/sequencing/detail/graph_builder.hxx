@@ -20,7 +20,8 @@ inline bool pairIn(const belief::ContactList& l, const belief::ContactPoint& c) 
 
 /// The joint line a → b sampled every 2δ (ends excluded) as a connect runs it: never invalid,
 /// free except within escape_steps·δ of a, where it may touch what a touches, and within 4δ of
-/// b, where it may touch what b touches (a connect stops at its first new contact).
+/// b, where it may touch what b touches (a connect stops at its first new contact). Samples are
+/// visited coarse to fine (the middle first), so a blocked line is refused after a few.
 template <class Ctx>
 bool lineClear(const Ctx& ctx, const typename Ctx::Configuration& a,
                const typename Ctx::Configuration& b, const belief::ContactList& at_a,
@@ -30,15 +31,18 @@ bool lineClear(const Ctx& ctx, const typename Ctx::Configuration& a,
   const int m = static_cast<int>(std::ceil(len / (2.0 * step)));
   const double escape = ctx.settings().escape_steps * step;
   belief::ContactList c;
-  for (int k = 1; k < m; ++k) {
-    const double t = static_cast<double>(k) / m;
-    const auto q = (a + d * t).eval();
-    if (ctx.detector().classify(q, c) == sensing::ContactStatus::Invalid) return false;
-    for (const auto& p : c)
-      if (!(pairIn(at_a, p) && t * len <= escape) &&
-          !(pairIn(at_b, p) && (1 - t) * len <= 4 * step))
-        return false;
-  }
+  int stride = 1;
+  while (stride < m) stride *= 2;
+  for (; stride >= 1; stride /= 2)
+    for (int k = stride; k < m; k += 2 * stride) {  // the odd multiples of this stride
+      const double t = static_cast<double>(k) / m;
+      const auto q = (a + d * t).eval();
+      if (ctx.detector().classify(q, c) == sensing::ContactStatus::Invalid) return false;
+      for (const auto& p : c)
+        if (!(pairIn(at_a, p) && t * len <= escape) &&
+            !(pairIn(at_b, p) && (1 - t) * len <= 4 * step))
+          return false;
+    }
   return true;
 }
 
