@@ -63,7 +63,7 @@ TEST_CASE("equal costs: the same sequence every time", "[sequencing]") {
   CHECK(a.nodes == std::vector<int>{0, 2, 1});
 }
 
-TEST_CASE("disabled edges reroute; no path leaves found false", "[sequencing]") {
+TEST_CASE("disabled edges reroute, and without a path found is false", "[sequencing]") {
   const EceGraph g = graphOf(4, {{0, 2, 1.0}, {2, 1, 1.0}, {0, 3, 2.0}, {3, 1, 2.0}});
   std::vector<char> off(g.edges.size(), 0);
   off[1] = 1;  // 2 → 1
