@@ -1,6 +1,7 @@
 // The ECE graph (paper §3.1) of a box on a table against hand-built expectations: the faces a
 // point sensor can touch, the concave edges where the box stands on the table (not the box's own
 // convex edges), and the transitions between them.
+#include <array>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -42,6 +43,8 @@ class CartesianBall {
   int toolLink() const { return 0; }
   std::span<const robot::Body> bodies() const { return bodies_; }
   const robot::SelfCollisionPairs& selfCollisionPairs() const { return pairs_; }
+  /// Each prismatic joint moves the ball by exactly its own travel.
+  std::span<const double> motionBounds() const { return bounds_; }
   std::optional<Configuration> configurationAtTool(const Vec3& p) const { return p; }
   geometry::Pose toolPose(const Configuration& q) const {
     geometry::Pose X = geometry::Pose::Identity();
@@ -64,6 +67,7 @@ class CartesianBall {
   std::string name_ = "cartesian_ball";
   std::vector<robot::Body> bodies_;
   robot::SelfCollisionPairs pairs_;
+  std::array<double, 3> bounds_{1.0, 1.0, 1.0};
 };
 static_assert(robot::Robot<CartesianBall>);
 
