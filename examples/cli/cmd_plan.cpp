@@ -8,12 +8,14 @@
 // from what it has, marked "interrupted": true).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
 #include "command.hpp"
 #include "ece/app/execute_problem.hpp"
 #include "ece/app/solve.hpp"
+#include "ece/app/verified_solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
 #include "ece/planning/settings.hpp"
@@ -31,6 +33,8 @@ struct PlanOptions {
   ece::cli::NoiseOverrides model;
   std::int64_t max_iterations = -1;
   int particles = -1;
+  int verify = 0;             ///< M fresh executions of a conformant plan (0: none)
+  double success_target = 0;  ///< with verify: restart until the verified rate reaches it
   bool json = false, verbose = false;
 };
 
@@ -105,8 +109,16 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
                                             : ece::belief::UncertaintySpace::Tool;
   ece::app::SolveResult r;
+  std::optional<ece::app::VerifiedSolveResult> verified;
+  const ece::app::VerifyOptions vo{o.verify, o.success_target};
   try {
-    r = ece::app::solveProblem(p, so);
+    if (o.verify > 0) {
+      verified = ece::app::solveVerified(p, so, vo);
+      r = verified->best ? *verified->best : verified->last;
+      r.time = verified->time;
+    } else {
+      r = ece::app::solveProblem(p, so);
+    }
   } catch (const std::exception& e) {
     throw CLI::RuntimeError(e.what(), 2);
   }
@@ -132,6 +144,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     doc["time"] = r.time;
     doc["iterations"] = r.iterations;
     doc["tree_size"] = r.tree_size;
+    if (verified) doc["verification"] = ece::app::verificationJson(*verified, vo);
     doc["plan"] = r.plan;
     std::cout << doc.dump(2) << "\n";
   } else {
@@ -140,6 +153,16 @@ void runPlan(const PlanOptions& o, bool seed_given) {
               << ece::planning::stopReasonName(r.stop_reason) << "\ntime        " << r.time
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
               << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
+    if (verified) {
+      const auto& rep = verified->best_report;
+      std::cout << "attempts    " << verified->attempts.size() << "\nverified    ";
+      if (verified->best)
+        std::cout << rep.rate() << " [" << rep.interval.low << ", " << rep.interval.high << "] ("
+                  << rep.successes << "/" << rep.trials << " fresh executions, seed "
+                  << verified->best->seed << ")\n";
+      else
+        std::cout << "no plan\n";
+    }
   }
   if (interrupted) ece::cli::exitIfInterrupted(p.file);
   using S = ece::planning::PlannerStatus;
@@ -177,6 +200,15 @@ const ece::cli::Register reg{
       sub->add_option("--particles", o->particles, "Override N")->check(CLI::PositiveNumber);
       sub->add_option("--uncertainty-space", o->space, "d_Sigma in tool (default) or joint space")
           ->check(CLI::IsMember({"tool", "joint"}));
+      auto* verify = sub->add_option("--verify", o->verify,
+                                     "Execute a conformant plan M times from fresh draws of b_0 "
+                                     "and report that success rate")
+                         ->check(CLI::PositiveNumber);
+      sub->add_option("--success-target", o->success_target,
+                      "With --verify: plan again with the next seed until a plan's verified "
+                      "rate reaches this (or the time limit); the best plan is written")
+          ->check(CLI::Range(0.0, 1.0))
+          ->needs(verify);
       sub->callback([o, seed] { runPlan(*o, seed->count() > 0); });
     }};
 

@@ -162,3 +162,10 @@ ece_cli_expect(order_bad_object 2 "order_bad_object.json: /object: expected one 
 ece_cli_expect(order_too_large 2 "order_too_large.json: /order: an order of 4 from 3 items cannot be filled" pile --order ${B}/order_too_large.json --orders 1)
 ece_cli_expect(order_negative_tilt 2 "order_negative_tilt.json: /tilt_deg: expected a number in \\[0.0, 30.0\\], got -5" pile --order ${B}/order_negative_tilt.json --orders 1)
 ece_cli_expect(order_tennis_balls 0 "tennis_ball: R = [0-9.]+ \\[[0-9.]+, [0-9.]+\\] \\(95 %, 2 orders.*paper 4.65" pile --order ${ECE_DATA_DIR}/orders/tennis_ball.json --orders 2 --threads 1)
+
+# Conformant plans verified by fresh executions (app/verified_solve.hpp); contingent planners
+# refuse --verify (their P(pi) is verified already), and --success-target needs --verify.
+ece_cli_expect(plan_verify 0 "verified +[01][.0-9]* \\[[.0-9]+, [.0-9]+\\] \\([0-9]+/200 fresh executions, seed 1\\)" plan ${P}/gripper_pomdp.json --seed 1 --verify 200)
+ece_cli_expect(plan_verify_contingent 2 "--verify: planner \"concerrt\" is contingent" plan ${P}/gripper_pomdp.json --planner concerrt --verify 10)
+ece_cli_expect(plan_target_needs_verify 107 "--success-target requires --verify" plan ${P}/gripper_pomdp.json --success-target 0.9)
+ece_cli_expect(plan_verify_zero 105 "--verify: Value 0 not in range" plan ${P}/gripper_pomdp.json --verify 0)
