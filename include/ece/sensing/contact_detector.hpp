@@ -40,12 +40,24 @@ class ContactDetector {
     contacts_.reserve(16);
     sensor_.clear();
     for (const auto& b : robot.bodies()) sensor_.push_back(b.is_sensor);
-    // A pair moves relative to itself only through the joints between its two links: the
-    // nearer body's link frame carries the farther body along every other joint.
-    for (const auto& [a, c] : robot.selfCollisionPairs()) {
+    // The swept bounds as matrices (one product per step). A pair moves relative to itself only
+    // through the joints between its two links: the nearer body's link frame carries the
+    // farther body along every other joint, so its row holds the farther body's bounds there.
+    const auto bounds = robot.motionBounds();
+    const auto nb = static_cast<Eigen::Index>(robot.bodies().size());
+    const auto& pairs = robot.selfCollisionPairs();
+    body_bounds_.setZero(nb, R::kDof);
+    pair_bounds_.setZero(static_cast<Eigen::Index>(pairs.size()), R::kDof);
+    for (Eigen::Index b = 0; b < nb; ++b)
+      for (int j = 0; j < R::kDof; ++j)
+        body_bounds_(b, j) = bounds[static_cast<std::size_t>(b * R::kDof + j)];
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto [a, c] = pairs[k];
       const int la = robot.bodies()[static_cast<std::size_t>(a)].link;
       const int lc = robot.bodies()[static_cast<std::size_t>(c)].link;
-      pair_span_.push_back({la < lc ? c : a, std::min(la, lc), std::max(la, lc)});
+      const int distal = la < lc ? c : a;
+      for (int j = std::min(la, lc); j < std::max(la, lc); ++j)
+        pair_bounds_(static_cast<Eigen::Index>(k), j) = body_bounds_(distal, j);
     }
   }
 
@@ -183,22 +195,23 @@ class ContactDetector {
   // kept in cert_poses_) only for a pair whose gap runs out: most pairs never need one.
   void certify() const {
     const auto n = poses_.size();
-    boxes_.resize(n);
-    swept_.assign(n, 0.0);
-    clear_.resize(n);
     const auto bodies = robot_->bodies();
+    boxes_.resize(n);
+    swept_.setZero(static_cast<Eigen::Index>(n));
+    clear_.resize(static_cast<Eigen::Index>(n));
     for (std::size_t b = 0; b < n; ++b) {
       boxes_[b] = geometry::aabb(bodies[b].shape, poses_[b]);
-      clear_[b] = scene_->boxClearance(boxes_[b]) - margin_ - kSlack;
+      clear_[static_cast<Eigen::Index>(b)] = scene_->boxClearance(boxes_[b]) - margin_ - kSlack;
     }
     const auto& pairs = robot_->selfCollisionPairs();
-    pair_clear_.resize(pairs.size());
-    pair_swept_.assign(pairs.size(), 0.0);
+    const auto np = static_cast<Eigen::Index>(pairs.size());
+    pair_clear_.resize(np);
+    pair_swept_.setZero(np);
     pair_exact_.assign(pairs.size(), 0);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto a = static_cast<std::size_t>(pairs[k].first);
       const auto c = static_cast<std::size_t>(pairs[k].second);
-      pair_clear_[k] = boxes_[a].gap(boxes_[c]) - kSlack;
+      pair_clear_[static_cast<Eigen::Index>(k)] = boxes_[a].gap(boxes_[c]) - kSlack;
     }
     cert_poses_ = poses_;
     certified_ = true;
@@ -207,35 +220,25 @@ class ContactDetector {
   // Adds the step's swept bound to every body and pair; false (and the certificate dropped) as
   // soon as a body may have used up its clearance or a pair its separation.
   bool advanceCertificate(const Configuration& dq) const {
-    constexpr auto dof = static_cast<std::size_t>(R::kDof);
-    const auto bounds = robot_->motionBounds();
     const Configuration step = dq.cwiseAbs();
-    for (std::size_t b = 0; b < swept_.size(); ++b) {
-      double s = swept_[b];
-      for (std::size_t j = 0; j < dof; ++j)
-        s += step[static_cast<Eigen::Index>(j)] * bounds[b * dof + j];
-      swept_[b] = s;
-      if (!(s < clear_[b])) return certified_ = false;
-    }
+    swept_.noalias() += body_bounds_ * step;
+    if (!(swept_.array() < clear_.array()).all()) return certified_ = false;
+    pair_swept_.noalias() += pair_bounds_ * step;
+    if ((pair_swept_.array() < pair_clear_.array()).all()) return true;
     const auto& pairs = robot_->selfCollisionPairs();
     const auto bodies = robot_->bodies();
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const PairSpan& span = pair_span_[k];
-      double s = pair_swept_[k];
-      const auto row = static_cast<std::size_t>(span.distal) * dof;
-      for (int j = span.first_joint; j < span.end_joint; ++j)
-        s += step[j] * bounds[row + static_cast<std::size_t>(j)];
-      pair_swept_[k] = s;
-      if (s < pair_clear_[k]) continue;
-      if (pair_exact_[k]) return certified_ = false;
-      const auto a = static_cast<std::size_t>(pairs[k].first);
-      const auto c = static_cast<std::size_t>(pairs[k].second);
+    for (Eigen::Index k = 0; k < pair_swept_.size(); ++k) {
+      if (pair_swept_[k] < pair_clear_[k]) continue;
+      const auto u = static_cast<std::size_t>(k);
+      if (pair_exact_[u]) return certified_ = false;
+      const auto a = static_cast<std::size_t>(pairs[u].first);
+      const auto c = static_cast<std::size_t>(pairs[u].second);
       geometry::DistanceResult d;
       pair_clear_[k] = geometry::distance(bodies[a].shape, cert_poses_[a], bodies[c].shape,
                                           cert_poses_[c], {false}, d) -
                        kSlack;
-      pair_exact_[k] = 1;
-      if (!(s < pair_clear_[k])) return certified_ = false;
+      pair_exact_[u] = 1;
+      if (!(pair_swept_[k] < pair_clear_[k])) return certified_ = false;
     }
     return true;
   }
@@ -252,15 +255,11 @@ class ContactDetector {
   mutable bool certified_on_ = false;  ///< the last full probe certified (backoff bookkeeping)
   mutable int skipped_ = 0, backoff_ = 0, wait_ = 0;
   mutable std::vector<geometry::Aabb> boxes_;
-  mutable std::vector<double> swept_, clear_, pair_clear_, pair_swept_;
+  using Bounds = Eigen::Matrix<double, Eigen::Dynamic, R::kDof>;
+  Bounds body_bounds_, pair_bounds_;  ///< bodies x dof and pairs x dof swept-motion bounds
+  mutable Eigen::VectorXd swept_, clear_, pair_clear_, pair_swept_;
   mutable std::vector<char> pair_exact_;
   mutable std::vector<geometry::Pose> cert_poses_;
-  struct PairSpan {
-    int distal;       ///< the body on the farther link
-    int first_joint;  ///< joints first_joint .. end_joint - 1 (0-based) move the pair apart
-    int end_joint;
-  };
-  std::vector<PairSpan> pair_span_;
 };
 
 }  // namespace ece::sensing
