@@ -3,6 +3,8 @@
 //   ece pile --hypothesis h1 --trials 50 --seed 1 --threads 2 --json --svg pile.svg --plot h1.svg
 //   ece pile data/piles/h2.json --trials 8        # a pile file (pile_file.hpp); flags override it
 //   ece pile --order data/orders/lime.json --orders 50 --threads 2   # bin picking (order.hpp)
+//   ece pile --order data/orders/lime.json --orders 1 --svg-dir pics  # order 1's attempts drawn
+//   ece pile --order-report ball.json lime.json --plot R.svg  # R per object from --json results
 //
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
@@ -19,13 +21,15 @@
 #include "ece/granular/study.hpp"
 #include "ece/granular/study_report.hpp"
 #include "ece/viz/draw_pile.hpp"
+#include "order_report.hpp"
 #include "pile_file.hpp"
 #include "pile_orders.hpp"
 
 namespace {
 
 struct PileArgs : ece::cli::PileSettings {
-  std::string file, order;
+  std::string file, order, svg_dir;
+  std::vector<std::string> order_report;
   int orders = 50;
   int threads = 0;
   bool json = false;
@@ -50,11 +54,17 @@ void mergeFile(PileArgs& a, const CLI::App& sub) {
 
 void run(const PileArgs& a) {
   using namespace ece::granular;
+  if (!a.order_report.empty()) {
+    ece::cli::orderReport(a.order_report, a.plot, std::cout);
+    return;
+  }
+  if (!a.svg_dir.empty() && a.order.empty())
+    throw std::invalid_argument("--svg-dir " + a.svg_dir + ": needs --order FILE");
   if (!a.order.empty()) {
     const int threads = a.threads > 0
                             ? a.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    ece::cli::runOrders(a.order, a.orders, a.seed, threads, a.json, std::cout);
+    ece::cli::runOrders(a.order, a.orders, a.seed, threads, a.json, std::cout, a.svg_dir);
     return;
   }
   if (a.hypothesis.empty())
@@ -110,6 +120,10 @@ const ece::cli::Register reg{
                       "bin-picking order file (data/orders/*.json): R = attempts per order");
       sub->add_option("--orders", a->orders, "orders to simulate with --order")
           ->check(CLI::Range(1, 100000));
+      sub->add_option("--svg-dir", a->svg_dir,
+                      "with --order: draw order 1's attempts to DIR/order1_attempt<i>.svg");
+      sub->add_option("--order-report", a->order_report,
+                      "R table of `--order --json` result files; with --plot, the R chart (SVG)");
       sub->add_option("--trials", a->trials, "trials per condition")->check(CLI::Range(1, 100000));
       sub->add_option("--seed", a->seed, "study seed (trial seeds derive from it)");
       sub->add_option("--threads", a->threads, "worker threads (0: all cores)")

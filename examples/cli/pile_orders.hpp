@@ -7,7 +7,8 @@
 // Order k has seed mixSeed(seed, 1000, k) whatever the thread count. The interval is the
 // normal approximation mean +- 1.96 s / sqrt(K) (K >= 2). An order that is not complete after
 // max_attempts counts with R = max_attempts and is reported as incomplete. The paper's R
-// (§7 table, real robot) is printed beside ours.
+// (§7 table, real robot) is printed beside ours. With `svg_dir`, order 1 also keeps its attempts
+// (the same result) and each is drawn to svg_dir/order1_attempt<i>.svg, before | after.
 #pragma once
 
 #include <atomic>
@@ -20,13 +21,16 @@
 
 #include "command.hpp"
 #include "ece/granular/order.hpp"
+#include "ece/viz/draw_order.hpp"
 #include "order_file.hpp"
 
 namespace ece::cli {
 
 inline void runOrders(const std::string& file, int orders, std::uint64_t seed, int threads,
-                      bool json, std::ostream& os) {
+                      bool json, std::ostream& os, const std::string& svg_dir = "") {
   const granular::OrderConfig c = loadOrderFile(file);
+  if (!svg_dir.empty() && !std::filesystem::is_directory(svg_dir))
+    throw std::invalid_argument("--svg-dir " + svg_dir + ": not a directory");
   std::vector<granular::OrderResult> res(static_cast<std::size_t>(orders));
   std::vector<char> done(res.size(), 0);
   std::atomic<int> next{0}, finished{0};
@@ -35,7 +39,8 @@ inline void runOrders(const std::string& file, int orders, std::uint64_t seed, i
   auto worker = [&] {
     for (int k; (k = next++) < orders && !stop->load();) {
       res[static_cast<std::size_t>(k)] =
-          granular::runOrder(c, granular::mixSeed(seed, 1000, static_cast<std::uint64_t>(k)));
+          granular::runOrder(c, granular::mixSeed(seed, 1000, static_cast<std::uint64_t>(k)),
+                             k == 0 && !svg_dir.empty());
       done[static_cast<std::size_t>(k)] = 1;
       const std::lock_guard<std::mutex> lock(io);
       std::cerr << "\rece pile --order " << c.object.name << ": " << ++finished << "/" << orders
@@ -46,6 +51,12 @@ inline void runOrders(const std::string& file, int orders, std::uint64_t seed, i
   for (int t = 0; t < std::max(1, std::min(threads, orders)); ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   std::cerr << "\n";
+  if (!svg_dir.empty() && done[0])
+    for (std::size_t i = 0; i < res[0].pictures.size(); ++i)
+      writeOutput(
+          (std::filesystem::path(svg_dir) / ("order1_attempt" + std::to_string(i + 1) + ".svg"))
+              .string(),
+          viz::orderAttemptView(c, res[0], i));
   double sum = 0, sum2 = 0, wall = 0;
   int n = 0, incomplete = 0;
   nlohmann::ordered_json per = nlohmann::ordered_json::array();

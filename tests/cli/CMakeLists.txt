@@ -162,3 +162,11 @@ ece_cli_expect(order_bad_object 2 "order_bad_object.json: /object: expected one 
 ece_cli_expect(order_too_large 2 "order_too_large.json: /order: an order of 4 from 3 items cannot be filled" pile --order ${B}/order_too_large.json --orders 1)
 ece_cli_expect(order_negative_tilt 2 "order_negative_tilt.json: /tilt_deg: expected a number in \\[0.0, 30.0\\], got -5" pile --order ${B}/order_negative_tilt.json --orders 1)
 ece_cli_expect(order_tennis_balls 0 "tennis_ball: R = [0-9.]+ \\[[0-9.]+, [0-9.]+\\] \\(95 %, 2 orders.*paper 4.65" pile --order ${ECE_DATA_DIR}/orders/tennis_ball.json --orders 2 --threads 1)
+add_test(NAME cli:order_pictures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/order_pictures.sh $<TARGET_FILE:ece_cli>
+                 ${ECE_DATA_DIR}/orders ${CMAKE_CURRENT_BINARY_DIR}/order_pictures)
+set_tests_properties(cli:order_pictures PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS: order_pictures")
+ece_cli_expect(order_svg_dir_missing 2 "--svg-dir /nonexistent_dir: not a directory" pile --order ${ECE_DATA_DIR}/orders/tennis_ball.json --orders 1 --svg-dir /nonexistent_dir)
+ece_cli_expect(svg_dir_without_order 2 "--svg-dir x: needs --order FILE" pile --svg-dir x)
+ece_cli_expect(order_report_missing_file 2 "/nonexistent.json: cannot open" pile --order-report /nonexistent.json)
+ece_cli_expect(order_report_not_a_result 2 "tennis_ball.json: /orders: missing" pile --order-report ${ECE_DATA_DIR}/orders/tennis_ball.json)

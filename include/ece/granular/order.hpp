@@ -56,6 +56,21 @@ struct AttemptRecord {
   double peak_force = 0.0;
 };
 
+/// The bin seen at one moment: each item's member spheres (centre, radius).
+struct BinItems {
+  std::vector<std::vector<Eigen::Vector4d>> items;  ///< per item: (x, y, z, r) of each sphere
+};
+
+/// One attempt kept for pictures (runOrder with `pictures`): the settled bin before the hand
+/// comes, the bin after the lift and hold (before placed items are removed), the held items'
+/// indices into `after.items`, and the finger tip's path: start above, floor, slide end, lifted.
+struct AttemptPicture {
+  BinItems before, after;
+  std::vector<int> held;
+  std::vector<Vec3> tip_path;
+  double hand_yaw = 0.0, hand_width = 0.0;
+};
+
 struct OrderResult {
   std::uint64_t seed = 0;
   int attempts = 0, placed = 0;
@@ -64,6 +79,7 @@ struct OrderResult {
   std::vector<AttemptRecord> log;
   double dt = 0.0, sim_time = 0.0, wall_seconds = 0.0;
   long sphere_steps = 0;
+  std::vector<AttemptPicture> pictures;  ///< one per attempt when asked for, else empty
 };
 
 /// Material of an order's objects: the study's 60 g ball parameters for every kind (COR 0.72,
@@ -143,6 +159,20 @@ struct OrderWorld {
     }
     return s;
   }
+  BinItems spheres() const {
+    BinItems b;
+    const auto& gs = w.grains();
+    for (int i = 0; i < count(); ++i) {
+      const int first = clumps ? w.clumps()[static_cast<std::size_t>(i)].first : i;
+      const int n = clumps ? w.clumps()[static_cast<std::size_t>(i)].count : 1;
+      b.items.emplace_back();
+      for (int m = first; m < first + n; ++m) {
+        const Grain& g = gs[static_cast<std::size_t>(m)];
+        b.items.back().emplace_back(g.x.x(), g.x.y(), g.x.z(), g.radius);
+      }
+    }
+    return b;
+  }
   double lowest(int i) const {
     const auto& gs = w.grains();
     if (!clumps)
@@ -200,7 +230,7 @@ inline std::vector<ItemState> dropItems(const OrderConfig& c, double extent, std
 
 /// One attempt of the §7 strategy on a settled bin: aim, lower, slide, hold, close, lift, hold.
 inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent,
-                             std::mt19937_64& rng) {
+                             std::mt19937_64& rng, std::vector<Vec3>* path = nullptr) {
   const TrialConfig& s = c.strategy;
   // Pile-centred: the hand's centre line through the pile's mean y, tip start_gap in front.
   double front = 0, ymean = 0;
@@ -214,6 +244,7 @@ inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent
   const double error =
       c.aim_sigma > 0 ? std::normal_distribution<double>(0.0, c.aim_sigma)(rng) : 0.0;
   Vec3 tip(std::min(front + s.start_gap, c.bin_x - 0.01), ymean + error, 0.0);
+  if (path) *path = {tip + Vec3(0, 0, 0.03), tip};
   ow.enableHand(true);
   ow.steps(0.03 / s.speed, [&](double u) {
     ow.hand.update(tip + Vec3(0, 0, 0.03 * (1 - u)), yaw, 0.0, Vec3(0, 0, -s.speed));
@@ -238,6 +269,7 @@ inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent
     }
   }
   tip += d * travelled;
+  if (path) path->push_back(tip);
   const double phi_end = detail::closedAngle(s);
   ow.steps(0.3, [&](double) { ow.hand.update(tip, yaw, 0.0); });
   ow.steps(0.5,
@@ -246,13 +278,15 @@ inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent
     ow.hand.update(tip + Vec3(0, 0, 0.1 * u), yaw, phi_end, Vec3(0, 0, 0.2));
   });
   tip += Vec3(0, 0, 0.1);
+  if (path) path->push_back(tip);
   ow.steps(0.5, [&](double) { ow.hand.update(tip, yaw, phi_end); });
   return rec;
 }
 
 }  // namespace detail
 
-inline OrderResult runOrder(const OrderConfig& c, std::uint64_t seed) {
+/// `pictures`: also keep every attempt's AttemptPicture (only copies state: same R, same bytes).
+inline OrderResult runOrder(const OrderConfig& c, std::uint64_t seed, bool pictures = false) {
   const auto wall0 = std::chrono::steady_clock::now();
   OrderResult res;
   res.seed = seed;
@@ -277,13 +311,22 @@ inline OrderResult runOrder(const OrderConfig& c, std::uint64_t seed) {
     detail::OrderWorld ow(c, model, wo, items);
     res.dt = ow.w.dt();
     ow.settle(first ? 0.3 : 0.2, first ? 3.0 : 1.5);
-    AttemptRecord rec = detail::attempt(c, ow, extent, rng);
+    AttemptPicture pic;
+    if (pictures) pic.before = ow.spheres();
+    AttemptRecord rec = detail::attempt(c, ow, extent, rng, pictures ? &pic.tip_path : nullptr);
     std::vector<detail::ItemState> next;
     std::vector<int> held;
     for (int i = 0; i < ow.count(); ++i)
       if (ow.lowest(i) > c.hold_height) held.push_back(i);
     rec.held = static_cast<int>(held.size());
     rec.placed = rec.held > 0 && res.placed + rec.held <= c.order;
+    if (pictures) {
+      pic.after = ow.spheres();
+      pic.held = held;
+      pic.hand_yaw = std::numbers::pi;  // as in attempt(): fingers toward the low wall
+      pic.hand_width = c.strategy.shovel.width;
+      res.pictures.push_back(std::move(pic));
+    }
     for (int i = 0; i < ow.count(); ++i) {
       const bool is_held = std::find(held.begin(), held.end(), i) != held.end();
       if (!(rec.placed && is_held)) next.push_back(ow.state(i));
