@@ -76,6 +76,7 @@ inline void runOrders(const std::string& file, int orders, std::uint64_t seed, i
                    {"complete", r.complete},
                    {"held_per_attempt", held},
                    {"sim_s", r.sim_time},
+                   {"sphere_steps", r.sphere_steps},
                    {"wall_seconds", r.wall_seconds}});
   }
   const std::map<std::string, double> paper{
