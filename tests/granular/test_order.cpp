@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "ece/granular/order.hpp"
+#include "ece/viz/draw_order.hpp"
 
 using namespace ece::granular;
 
@@ -50,4 +51,28 @@ TEST_CASE("order: max_attempts bounds an order that cannot be filled", "[granula
   CHECK_FALSE(r.complete);
   CHECK(r.placed == 0);
   CHECK(r.remaining == c.items);
+}
+
+TEST_CASE("order pictures: one per attempt, same attempts as without, every sphere drawn",
+          "[granular][order]") {
+  OrderConfig c;
+  c.max_attempts = 3;
+  const OrderResult plain = runOrder(c, 11), pic = runOrder(c, 11, true);
+  CHECK(plain.pictures.empty());
+  REQUIRE(pic.pictures.size() == pic.log.size());
+  REQUIRE(pic.log.size() == plain.log.size());
+  CHECK(pic.sphere_steps == plain.sphere_steps);
+  for (std::size_t k = 0; k < pic.log.size(); ++k) {
+    CHECK(pic.log[k].peak_force == plain.log[k].peak_force);
+    const AttemptPicture& p = pic.pictures[k];
+    CHECK(static_cast<int>(p.held.size()) == pic.log[k].held);
+    CHECK(p.tip_path.size() == 4);  // above, floor, slide end, lifted
+    const std::string svg = ece::viz::orderAttemptView(c, pic, k);
+    std::size_t circles = 0;
+    for (std::size_t at = svg.find("<circle"); at != std::string::npos;
+         at = svg.find("<circle", at + 1))
+      ++circles;
+    // one circle per ball before and after, plus the path's start dot
+    CHECK(circles == p.before.items.size() + p.after.items.size() + 1);
+  }
 }
