@@ -159,7 +159,11 @@ void runPlan(const PlanOptions& o, bool seed_given) {
       if (verified->best)
         std::cout << rep.rate() << " [" << rep.interval.low << ", " << rep.interval.high << "] ("
                   << rep.successes << "/" << rep.trials << " fresh executions, seed "
-                  << verified->best->seed << ")\n";
+                  << verified->best->seed << (verified->reverified ? ", executed again" : "")
+                  << ")\n";
+      if (verified->reverified)
+        std::cout << "selected at " << verified->selection_rate << " (the best of "
+                  << verified->attempts.size() << " attempts, optimistic)\n";
       else
         std::cout << "no plan\n";
     }

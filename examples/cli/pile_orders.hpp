@@ -13,9 +13,11 @@
 
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -36,7 +38,7 @@ inline void runOrders(const std::string& file, int orders, std::uint64_t seed, i
   std::atomic<int> next{0}, finished{0};
   std::mutex io;
   const std::atomic<bool>* stop = watchInterrupts();
-  auto worker = [&] {
+  auto work = [&] {
     for (int k; (k = next++) < orders && !stop->load();) {
       res[static_cast<std::size_t>(k)] =
           granular::runOrder(c, granular::mixSeed(seed, 1000, static_cast<std::uint64_t>(k)),
@@ -47,9 +49,26 @@ inline void runOrders(const std::string& file, int orders, std::uint64_t seed, i
                 << " orders" << std::flush;
     }
   };
+  std::exception_ptr failure;  // a worker's exception, rethrown once every worker has joined
+  auto worker = [&] {
+    try {
+      work();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(io);
+      if (!failure) failure = std::current_exception();
+      next = orders;  // the other workers stop before their next order
+    }
+  };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, std::min(threads, orders)); ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(file + ": " + e.what());
+    }
+  }
   std::cerr << "\n";
   if (!svg_dir.empty() && done[0])
     for (std::size_t i = 0; i < res[0].pictures.size(); ++i)

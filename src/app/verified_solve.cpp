@@ -66,6 +66,19 @@ VerifiedSolveResult solveVerified(const scene::Problem& problem, const SolveOpti
         out.last.status == planning::PlannerStatus::INVALID_GOAL)
       break;
   }
+  // The best of several is an optimistic estimate of itself (and the stop at the target adds to
+  // that): the plan kept is executed again on streams no attempt used, and that is its rate.
+  int verified_plans = 0;
+  for (const auto& a : out.attempts) verified_plans += a.verified >= 0.0 ? 1 : 0;
+  if (out.best && verified_plans > 1) {
+    out.selection_rate = out.best_report.rate();
+    ExecuteOptions eo;
+    eo.trials = v.trials;
+    eo.seed = verificationSeed(~out.best->seed);
+    eo.interrupt = o.interrupt;
+    out.best_report = executePlan(problem, out.best->plan, eo);
+    out.reverified = true;
+  }
   out.time = elapsed();
   return out;
 }
@@ -79,6 +92,8 @@ nlohmann::ordered_json verificationJson(const VerifiedSolveResult& r, const Veri
   if (r.best) {
     j["seed"] = r.best->seed;
     j["report"] = r.best_report.toJson();
+    j["reverified"] = r.reverified;
+    if (r.reverified) j["selection_rate"] = r.selection_rate;
   }
   j["attempts"] = nlohmann::ordered_json::array();
   for (const auto& a : r.attempts)

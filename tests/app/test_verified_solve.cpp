@@ -51,8 +51,13 @@ TEST_CASE("with a target the restarts run seed after seed and keep the best veri
     CHECK(r.attempts[k].seed == 5 + k);
     best = std::max(best, r.attempts[k].verified);
   }
+  int verified = 0;
+  for (const auto& a : r.attempts) verified += a.verified >= 0.0 ? 1 : 0;
   if (r.best) {
-    CHECK(r.best_report.rate() == best);
+    // Selected by its first verification; reported from a fresh one when there was a choice.
+    CHECK(r.reverified == (verified > 1));
+    CHECK((r.reverified ? r.selection_rate : r.best_report.rate()) == best);
+    CHECK(r.best_report.trials == 100);
     CHECK(r.target_reached == (best >= 1.0));
   }
   // Stopped by the target or by the time: never a further attempt after either.

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <random>
 #include <string>
+#include <tuple>
 
+#include "ece/app/solve.hpp"
 #include "ece/core/defaults.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
@@ -154,8 +156,30 @@ TEST_CASE("probeStep gives probe's answer on every step of random lines, bundled
         }
       }
       INFO(name << ": " << steps << " steps, " << touches << " touches, " << infeasible
-                << " infeasible");
+                << " infeasible, " << stepper.certifiedSteps() << " certified");
       CHECK(touches + infeasible > 50);
+      CHECK(stepper.certifiedSteps() > steps / 10);  // the certificate did answer
     });
+  }
+}
+
+TEST_CASE("plans are the same bytes with certified steps on and off") {
+  for (const auto& [name, planner, iterations] :
+       {std::tuple{"gripper_pomdp", "cerrt", 3000}, std::tuple{"wam_wall", "cerrt", 600},
+        std::tuple{"wam_wall", "concerrt", 300}, std::tuple{"panda_peg", "cet", 300}}) {
+    const scene::Problem p = io::loadProblem(kData + "/problems/" + name + ".json");
+    app::SolveOptions o;
+    o.planner = planner;
+    o.seed = 2;
+    o.time_limit = 1e6;
+    o.max_iterations = iterations;
+    o.want_tree = true;
+    const auto on = app::solveProblem(p, o);
+    o.certified_steps = false;
+    const auto off = app::solveProblem(p, o);
+    INFO(name << " " << planner);
+    CHECK(on.iterations == off.iterations);
+    CHECK(on.tree.dump() == off.tree.dump());
+    CHECK(on.plan.dump() == off.plan.dump());
   }
 }

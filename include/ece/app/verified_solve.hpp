@@ -11,7 +11,9 @@
 // M times from fresh draws of b_0 under the problem's noise (streams independent of the planner
 // and of `ece execute`'s), and that rate is what is reported. With a target, planning restarts
 // with the next seed (seed + 1, seed + 2, ...) on the remaining time until a plan's verified
-// rate reaches it; the best plan found is kept. Time limit: an attempt only starts with time
+// rate reaches it; the best plan found is kept and, since the best of several is an optimistic
+// estimate of itself, executed M times more on streams no attempt used: that rate is reported
+// (the selection rate beside it). Time limit: an attempt only starts with time
 // left, and a started verification runs to the end (a cut one would measure nothing), so the
 // total may exceed the budget by one verification; `time` reports all of it.
 #pragma once
@@ -40,7 +42,9 @@ struct VerifiedAttempt {
 
 struct VerifiedSolveResult {
   std::optional<SolveResult> best;  ///< the solved attempt with the highest verified rate
-  ExecutionReport best_report;      ///< its verification
+  ExecutionReport best_report;      ///< its verification (the re-verification when reverified)
+  bool reverified = false;          ///< more than one plan was verified: best_report is fresh
+  double selection_rate = -1.0;     ///< when reverified: the rate it was selected by
   std::vector<VerifiedAttempt> attempts;
   SolveResult last;   ///< the last attempt (when none solved: why)
   double time = 0.0;  ///< planning and verification, all attempts

@@ -26,6 +26,7 @@
 #include <functional>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -204,8 +205,17 @@ struct OrderWorld {
 
 /// Seeded drop positions (bounding balls apart) in a column near the low wall; random turns.
 inline std::vector<ItemState> dropItems(const OrderConfig& c, double extent, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> ux(extent + 0.005, std::min(c.bin_x, 0.2) - extent),
-      uy(c.bin_y / 2 - 0.1, c.bin_y / 2 + 0.1), u01(0.0, 1.0);
+  // Every centre at least the item's bounding radius (and 5 mm) inside the walls.
+  const double room = 2.0 * extent + 0.01;
+  if (c.bin_x < room || c.bin_y < room)
+    throw std::invalid_argument("/bin: " + std::to_string(c.bin_x) + " x " +
+                                std::to_string(c.bin_y) + " m cannot hold an item " +
+                                std::to_string(2.0 * extent) + " m across");
+  std::uniform_real_distribution<double> ux(
+      extent + 0.005, std::max(extent + 0.005, std::min(c.bin_x, 0.2) - extent)),
+      uy(std::max(extent + 0.005, c.bin_y / 2 - 0.1),
+         std::min(c.bin_y - extent - 0.005, c.bin_y / 2 + 0.1)),
+      u01(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::vector<ItemState> out;
   double top = extent + 0.01;

@@ -15,7 +15,10 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "ece/belief/particle.hpp"
@@ -45,6 +48,12 @@ class ContactDetector {
     // farther body along every other joint, so its row holds the farther body's bounds there.
     const auto bounds = robot.motionBounds();
     const auto nb = static_cast<Eigen::Index>(robot.bodies().size());
+    if (bounds.size() != robot.bodies().size() * static_cast<std::size_t>(R::kDof) ||
+        std::any_of(bounds.begin(), bounds.end(), [](double v) { return v < 0.0; }))
+      throw std::invalid_argument(
+          "ContactDetector: robot '" + std::string(robot.name()) + "' has " +
+          std::to_string(bounds.size()) + " motion bounds (expected bodies x dof = " +
+          std::to_string(robot.bodies().size() * R::kDof) + ", none negative)");
     const auto& pairs = robot.selfCollisionPairs();
     body_bounds_.setZero(nb, R::kDof);
     pair_bounds_.setZero(static_cast<Eigen::Index>(pairs.size()), R::kDof);
@@ -101,6 +110,7 @@ class ContactDetector {
       if (!robot::withinLimits(*robot_, next)) return Probe::Infeasible;
       if (advanceCertificate(dq)) {
         ++skipped_;
+        ++certified_steps_;
         return Probe::Free;
       }
     }
@@ -108,6 +118,9 @@ class ContactDetector {
     if (p == Probe::Free) maybeCertify();
     return p;
   }
+
+  /// Steps probeStep answered from a certificate so far (diagnostics and tests).
+  std::int64_t certifiedSteps() const { return certified_steps_; }
 
   /// Full classification (limits, self-collision, contacts with normals and surfaces).
   ContactStatus classify(const Configuration& q, belief::ContactList& out) const {
@@ -170,12 +183,13 @@ class ContactDetector {
     return out.empty() ? ContactStatus::Free : ContactStatus::Contact;
   }
 
-  // The bounds are exact arithmetic bounds; kSlack (0.1 µm) covers the rounding of the boxes
-  // and of the pair kernels that probe() would have run, three orders above either.
+  // The bounds are exact arithmetic bounds, and every separation they are held against is one
+  // no query overstates: box gaps, or the boolean kernel probe() runs itself, with headroom.
+  // kSlack (0.1 µm) covers the rounding of the boxes and sums, orders above it.
   static constexpr double kSlack = 1e-7;
 
   // Where the clearance is too small to skip a single step (a sensor sliding along a wall),
-  // certifying is pure cost: after a certificate that skipped nothing the next 1, 2, 4, 8 Free
+  // certifying is pure cost: after a certificate that skipped nothing the next 1, 3, 7, 8 Free
   // probes do not certify. Only the speed depends on this, never an answer.
   void maybeCertify() const {
     if (certified_on_ && skipped_ == 0) backoff_ = std::min(2 * backoff_ + 1, 8);
@@ -233,10 +247,14 @@ class ContactDetector {
       if (pair_exact_[u]) return certified_ = false;
       const auto a = static_cast<std::size_t>(pairs[u].first);
       const auto c = static_cast<std::size_t>(pairs[u].second);
-      geometry::DistanceResult d;
-      pair_clear_[k] = geometry::distance(bodies[a].shape, cert_poses_[a], bodies[c].shape,
-                                          cert_poses_[c], {false}, d) -
-                       kSlack;
+      // The boolean kernel probe() uses, with headroom for the steps to come: it never reports
+      // a separation that is not there, where a GJK distance may overstate one.
+      const double room = 2.0 * pair_swept_[k] + margin_;
+      geometry::CollisionResult hit;
+      if (geometry::collide(bodies[a].shape, cert_poses_[a], bodies[c].shape, cert_poses_[c],
+                            {false, room}, hit))
+        return certified_ = false;
+      pair_clear_[k] = room - kSlack;
       pair_exact_[u] = 1;
       if (!(pair_swept_[k] < pair_clear_[k])) return certified_ = false;
     }
@@ -254,6 +272,7 @@ class ContactDetector {
   mutable bool certified_ = false;
   mutable bool certified_on_ = false;  ///< the last full probe certified (backoff bookkeeping)
   mutable int skipped_ = 0, backoff_ = 0, wait_ = 0;
+  mutable std::int64_t certified_steps_ = 0;
   mutable std::vector<geometry::Aabb> boxes_;
   using Bounds = Eigen::Matrix<double, Eigen::Dynamic, R::kDof>;
   Bounds body_bounds_, pair_bounds_;  ///< bodies x dof and pairs x dof swept-motion bounds

@@ -85,6 +85,10 @@ inline void World::clumpDrift(Clump& c) {
   c.x += dt_ * c.v;
   const Vec3 Lb0 = c.q.conjugate() * c.L;  // only for the sub-step count
   const double wmax = Lb0.cwiseQuotient(c.inertia).norm() * dt_;
+  // A blown-up state (a time step far too large) must stop here, not in a cast or an endless loop.
+  if (!(wmax < 1e4))
+    throw std::runtime_error("granular: a clump turns " + std::to_string(wmax) +
+                             " rad in one step (unstable; is the time step too large?)");
   const int sub = std::max(1, static_cast<int>(std::ceil(wmax / 0.05)));
   const double h = dt_ / sub;
   auto qdot = [&](const Eigen::Quaterniond& q) {

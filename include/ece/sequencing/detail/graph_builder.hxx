@@ -172,8 +172,13 @@ struct GraphBuilder {
     double operator()(const geometry::Vec3& x) const {
       double d = 1e300;
       const Eigen::Vector2d y(t1.dot(x), t2.dot(x));
+      // A planar robot's faces are sampled along its plane only, so their other extent is
+      // nil by construction; in 3-D a region one sample wide is only half a step deep there.
       for (int k = 0; k < 2; ++k)
-        if (hi[k] - lo[k] > 1e-9) d = std::min({d, y[k] - lo[k], hi[k] - y[k]});
+        if (hi[k] - lo[k] > 1e-9)
+          d = std::min({d, y[k] - lo[k], hi[k] - y[k]});
+        else if (!R::kPlanar)
+          d = 0.0;
       return d + half_step;
     }
   };
