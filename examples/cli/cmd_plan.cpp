@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "command.hpp"
+#include "ece/app/contingent_fallback.hpp"
 #include "ece/app/execute_problem.hpp"
 #include "ece/app/solve.hpp"
 #include "ece/app/verified_solve.hpp"
@@ -33,8 +34,9 @@ struct PlanOptions {
   ece::cli::NoiseOverrides model;
   std::int64_t max_iterations = -1;
   int particles = -1;
-  int verify = 0;             ///< M fresh executions of a conformant plan (0: none)
-  double success_target = 0;  ///< with verify: restart until the verified rate reaches it
+  int verify = 0;                ///< M fresh executions of a conformant plan (0: none)
+  double success_target = 0;     ///< with verify: restart until the verified rate reaches it
+  double conformant_share = -1;  ///< contingent: the conformant counterpart first (< 0: off)
   bool json = false, verbose = false;
 };
 
@@ -87,6 +89,17 @@ std::string refusal(const ece::scene::Problem& p, bool start) {
   });
 }
 
+/// Which candidate was delivered, both selection rates, and the fresh executions' rate.
+void printFallback(const ece::app::FallbackResult& f) {
+  auto rate = [](double x) { return x < 0 ? std::string("-") : std::to_string(x); };
+  const auto& rep = f.report;
+  std::cout << "delivered   " << (f.conformant_delivered ? "conformant plan" : "policy")
+            << " (selection: conformant " << rate(f.conformant_rate) << ", policy "
+            << rate(f.contingent_rate) << ")\nexecuted    " << rep.rate() << " ["
+            << rep.interval.low << ", " << rep.interval.high << "] (" << rep.successes << "/"
+            << rep.trials << " fresh executions)\n";
+}
+
 void runPlan(const PlanOptions& o, bool seed_given) {
   ece::scene::Problem p;
   try {
@@ -110,9 +123,15 @@ void runPlan(const PlanOptions& o, bool seed_given) {
                                             : ece::belief::UncertaintySpace::Tool;
   ece::app::SolveResult r;
   std::optional<ece::app::VerifiedSolveResult> verified;
+  std::optional<ece::app::FallbackResult> fallback;
   const ece::app::VerifyOptions vo{o.verify, o.success_target};
+  const ece::app::FallbackOptions fo{o.conformant_share, o.verify > 0 ? o.verify : 1000};
   try {
-    if (o.verify > 0) {
+    if (o.conformant_share >= 0) {  // 0 and 1 are refused by name
+      fallback = ece::app::solveWithFallback(p, so, fo);
+      r = fallback->delivered;
+      r.plan["fallback"] = ece::app::fallbackJson(*fallback, fo);
+    } else if (o.verify > 0) {
       verified = ece::app::solveVerified(p, so, vo);
       r = verified->best ? *verified->best : verified->last;
       r.time = verified->time;
@@ -145,6 +164,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
     doc["iterations"] = r.iterations;
     doc["tree_size"] = r.tree_size;
     if (verified) doc["verification"] = ece::app::verificationJson(*verified, vo);
+    if (fallback) doc["fallback"] = r.plan["fallback"];
     doc["plan"] = r.plan;
     std::cout << doc.dump(2) << "\n";
   } else {
@@ -153,6 +173,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
               << ece::planning::stopReasonName(r.stop_reason) << "\ntime        " << r.time
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
               << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
+    if (fallback) printFallback(*fallback);
     if (verified) {
       const auto& rep = verified->best_report;
       std::cout << "attempts    " << verified->attempts.size() << "\nverified    ";
@@ -208,11 +229,19 @@ const ece::cli::Register reg{
                                      "Execute a conformant plan M times from fresh draws of b_0 "
                                      "and report that success rate")
                          ->check(CLI::PositiveNumber);
-      sub->add_option("--success-target", o->success_target,
-                      "With --verify: plan again with the next seed until a plan's verified "
-                      "rate reaches this (or the time limit); the best plan is written")
+      auto* target =
+          sub->add_option("--success-target", o->success_target,
+                          "With --verify: plan again with the next seed until a plan's verified "
+                          "rate reaches this (or the time limit); the best plan is written")
+              ->check(CLI::Range(0.0, 1.0))
+              ->needs(verify);
+      sub->add_option("--conformant-share", o->conformant_share,
+                      "Contingent planners: search the conformant counterpart's plan first on "
+                      "this share of the budget, the policy on the rest, and deliver the one "
+                      "that executes better (--verify M executions each, default 1000); "
+                      "0 < S < 1")
           ->check(CLI::Range(0.0, 1.0))
-          ->needs(verify);
+          ->excludes(target);
       sub->callback([o, seed] { runPlan(*o, seed->count() > 0); });
     }};
 

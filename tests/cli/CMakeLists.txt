@@ -37,6 +37,15 @@ ece_cli_expect(zero_trials 2 "--trials.*0" execute ${P}/gripper_pomdp.json ${B}/
 ece_cli_expect(plan_missing 2 "/nonexistent_plan.json: cannot open file" execute ${P}/gripper_pomdp.json /nonexistent_plan.json)
 ece_cli_expect(unknown_command 2 "unknown command \"fly\" \\(expected campaign, check" fly)
 
+# Conformant fallback (docs/contingent.md): a contingent planner with its conformant counterpart
+# first reports which one it delivered and that one's fresh executions; bad shares and conformant
+# planners are refused by name.
+ece_cli_expect(fallback_plan 0 "delivered   conformant plan \\(selection: conformant [-0-9.]+, policy [-0-9.]+\\).*executed    [0-9.]+ \\[" plan ${P}/gripper_pomdp.json --planner concerrt --seed 3 --max-iterations 3000 --conformant-share 0.5 --verify 100)
+ece_cli_expect(fallback_conformant_planner 2 "--conformant-share: planner \"cerrt\" is not contingent" plan ${P}/gripper_pomdp.json --planner cerrt --conformant-share 0.5)
+ece_cli_expect(fallback_share_one 2 "--conformant-share: expected a share in \\(0, 1\\), got 1" plan ${P}/gripper_pomdp.json --planner concerrt --conformant-share 1)
+ece_cli_expect(fallback_share_zero 2 "--conformant-share: expected a share in \\(0, 1\\), got 0" plan ${P}/gripper_pomdp.json --planner concerrt --conformant-share 0)
+ece_cli_expect(fallback_with_target 1[0-9][0-9] "--success-target excludes --conformant-share" plan ${P}/gripper_pomdp.json --planner concerrt --conformant-share 0.5 --verify 10 --success-target 0.9)
+
 # ECE sequencing (docs/sequencing.md): bad input names the file; no sequence exits 3; Π of
 # wam_wall executed 1000 times through `ece execute` reaches the goal in >= 0.9 of them.
 ece_cli_expect(sequence_missing_file 2 "/nonexistent.json: cannot open" sequence /nonexistent.json)
