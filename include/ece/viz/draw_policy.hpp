@@ -1,185 +1,237 @@
-// ece/viz/draw_policy.hpp — a contingent policy graph as SVG, branches labelled by contact events.
+// ece/viz/draw_policy.hpp — a contingent policy as a compact layered graph in SVG.
 //
 // Usage:
-//   nlohmann::ordered_json plan = ece::planning::planJson(concerrt_planner);   // has "policy"
+//   nlohmann::ordered_json plan = ece::app::planJson(concerrt_planner);   // has "policy"
 //   std::ofstream("policy.svg") << ece::viz::drawPolicy(plan);
 //
-// Layered drawing from the plan JSON alone (so `ece plan --svg` and the docs draw the same):
-// beliefs are boxes in rows by longest distance from b_0, with their action and P(b); an edge
-// per outcome carries the observed contact state ("left_tip, right_tip", like the paper's
-// real-robot labels "I", "L", "I,L") and its transition probability. Open contingencies are
-// dashed, the goal is green.
+// Drawn from the plan JSON alone (so `ece plan --svg` and the docs draw the same), like the
+// paper's real-robot policy figure: every belief is a small box labelled by the contact event it
+// is entered by ("LT", "LT,RF", "free"; body names shortened to initials, the full names in the
+// legend and in a <title> tooltip) with P(b) beneath. A run of beliefs without a contingency is
+// one horizontal strip (arrows between boxes, the probability shown when below 0.995), so the
+// graph gets a layer per branching rather than per action. The strips are laid out by
+// detail/policy_layout.hpp (longest-path layers, barycentre crossing reduction, isotonic x);
+// edges carry the transition probability, open contingencies are dashed, the goal green, and the
+// most likely path (from b0 the outcome with the largest p * P(target) until the goal) red.
+//
+// Size: a policy whose strips fall into L layers is 70 + 74 L - 28 px tall; it is as wide as
+// the widest layer packed (16 px margins, 12 px gaps, 8 px per edge passing through) or the
+// legend. A box is at most 12 characters wide (~90 px). The gripper_pomdp and wam_wall policies
+// (~50 nodes) are ~1000x1000 px and ~700x500 px; a policy of n nodes is never taller than
+// 42 + 74 n px, and 40-80-node policies of real planners stay within about 1600x1200 px.
+// Same input bytes, same SVG bytes. Bad input throws std::invalid_argument naming the JSON path.
 #pragma once
 
-#include <algorithm>
-#include <cstdio>
-#include <map>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <stdexcept>
 #include <string>
-#include <vector>
+
+#include "ece/viz/detail/policy_picture.hpp"
+#include "ece/viz/svg.hpp"
+#include "ece/viz/xml.hpp"
 
 namespace ece::viz {
-
 namespace detail {
 
-inline std::string xmlEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
+inline std::string px(double v) {
+  return Canvas::num(v);
+}
+
+/// One belief: a box (dashed when open, green for the goal, red outline on the path) with its
+/// contact label and P(b) beneath; the tooltip has the full label, the node and its action.
+inline void drawCell(std::ostringstream& s, const PolicyPicture& pic, int u,
+                     const PolicyDrawingStyle& st) {
+  const auto& node = pic.pv.nodes[static_cast<std::size_t>(u)];
+  const auto [cx, cy] = cellCentre(pic, u, st);
+  const double w = pic.cell_w[static_cast<std::size_t>(u)], h = st.cell_height;
+  const bool goal = u == pic.pv.goal, open = node.kind == "open";
+  const std::string fill = goal ? "#c8ecc0" : open ? "#fde8dc" : "#e8eef8";
+  std::string stroke = goal ? "#2e7d32" : open ? "#b0522b" : "#44546a";
+  double sw = u == pic.pv.root ? 1.8 : 1.0;
+  if (pic.on_path[static_cast<std::size_t>(u)]) stroke = pathColour(), sw = 2.4;
+  std::string tip = (u == pic.pv.root ? "b0 (start), node " : "node ") + std::to_string(u) + ": " +
+                    node.kind + ", P(b) = " + prob(node.probability) +
+                    "\nentered by: " + (node.label.empty() ? "-" : node.label);
+  if (!node.action.empty()) tip += "\naction: " + node.action;
+  s << "<g><title>" << xmlEscape(tip) << "</title><rect x=\"" << px(cx - w / 2) << "\" y=\""
+    << px(cy - h / 2) << "\" width=\"" << px(w) << "\" height=\"" << px(h) << "\" rx=\"5\" fill=\""
+    << fill << "\" stroke=\"" << stroke << "\" stroke-width=\"" << px(sw) << "\""
+    << (open ? " stroke-dasharray=\"4,3\"" : "") << "/>";
+  s << "<text x=\"" << px(cx) << "\" y=\"" << px(cy - 1) << "\" text-anchor=\"middle\""
+    << " font-size=\"11.5\" font-weight=\"bold\">"
+    << xmlEscape(pic.text[static_cast<std::size_t>(u)]) << "</text><text x=\"" << px(cx)
+    << "\" y=\"" << px(cy + 11) << "\" text-anchor=\"middle\""
+    << " font-size=\"9\" fill=\"#555\">" << prob(node.probability) << "</text></g>\n";
+  if (u == pic.pv.root)  // left of the box: above it is the legend
+    s << "<text x=\"" << px(cx - w / 2 - 2) << "\" y=\"" << px(cy + 4)
+      << "\" text-anchor=\"end\" font-size=\"10\" fill=\"#333\">b0</text>\n";
+}
+
+/// The arrow between neighbouring boxes of a strip, with its probability when below 0.995.
+inline void drawLink(std::ostringstream& s, const PolicyPicture& pic, int u, int v,
+                     const PolicyDrawingStyle& st) {
+  const auto [ux, uy] = cellCentre(pic, u, st);
+  const auto [vx, vy] = cellCentre(pic, v, st);
+  const double x1 = ux + pic.cell_w[static_cast<std::size_t>(u)] / 2;
+  const double x2 = vx - pic.cell_w[static_cast<std::size_t>(v)] / 2;
+  const bool hot = pic.path_edges.count({u, v}) > 0;
+  s << "<line x1=\"" << px(x1) << "\" y1=\"" << px(uy) << "\" x2=\"" << px(x2) << "\" y2=\""
+    << px(vy) << "\" stroke=\"" << (hot ? pathColour() : "#666") << "\" stroke-width=\""
+    << (hot ? "2.4" : "1.2") << "\" marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/>\n";
+  const double p = linkProbability(pic.pv, u, v);
+  if (p < 0.995)
+    s << "<text x=\"" << px((x1 + x2) / 2) << "\" y=\"" << px(uy - st.cell_height / 2 + 2)
+      << "\" text-anchor=\"middle\" font-size=\"8.5\" fill=\"#1a4d99\">" << prob(p) << "</text>\n";
+}
+
+/// An edge between strips: a vertical-tangent curve through its dummies (straight through each
+/// layer it passes), the probability near its start.
+inline void drawEdge(std::ostringstream& s, const PolicyPicture& pic, const std::vector<int>& chain,
+                     double t, const PolicyDrawingStyle& st) {
+  const auto& lay = pic.lay;
+  const int u = pic.runs[static_cast<std::size_t>(chain.front())].back();
+  const int v = pic.runs[static_cast<std::size_t>(chain.back())].front();
+  const double h = st.cell_height / 2;
+  std::vector<std::pair<double, double>> pts;  // (x, y): leave u, pass dummies, enter v
+  auto [ux, uy] = cellCentre(pic, u, st);
+  pts.emplace_back(ux, uy + h);
+  for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
+    const auto d = static_cast<std::size_t>(chain[k]);
+    const double y = st.top + lay.layer[d] * (st.cell_height + st.layer_gap) + h;
+    pts.emplace_back(lay.x[d], y - h);
+    pts.emplace_back(lay.x[d], y + h);
+  }
+  auto [vx, vy] = cellCentre(pic, v, st);
+  pts.emplace_back(vx, vy - h - 1);
+  std::ostringstream d;
+  d << "M" << px(pts[0].first) << "," << px(pts[0].second);
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const auto [x0, y0] = pts[k - 1];
+    const auto [x1, y1] = pts[k];
+    const double ym = (y0 + y1) / 2;
+    if (k % 2 == 0)  // through a layer
+      d << " L" << px(x1) << "," << px(y1);
     else
-      o += c;
+      d << " C" << px(x0) << "," << px(ym) << " " << px(x1) << "," << px(ym) << " " << px(x1) << ","
+        << px(y1);
   }
-  return o;
+  const bool hot = pic.path_edges.count({u, v}) > 0;
+  const double p = linkProbability(pic.pv, u, v);
+  s << "<g><title>"
+    << xmlEscape("node " + std::to_string(u) + " -> " + std::to_string(v) + ": p = " + prob(p))
+    << "</title><path d=\"" << d.str() << "\" fill=\"none\" stroke=\""
+    << (hot ? pathColour() : "#777") << "\" stroke-width=\"" << (hot ? "2.6" : "1.1") << "\""
+    << (pic.pv.nodes[static_cast<std::size_t>(v)].kind == "open" ? " stroke-dasharray=\"4,3\"" : "")
+    << " marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/>";
+  // The label at t of the first curve (staggered by the caller among the edges leaving one
+  // box), on the outer side of an edge that turns, so that those labels do not overlap.
+  const auto [x0, y0] = pts[0];
+  const auto [x1, y1] = pts[1];
+  const double sx = 3 * t * t - 2 * t * t * t, sy = 1.5 * t - 1.5 * t * t + t * t * t;
+  const bool left = x1 < x0 - 2;
+  s << "<text x=\"" << px(x0 + sx * (x1 - x0) + (left ? -3 : 3)) << "\" y=\""
+    << px(y0 + sy * (y1 - y0) + 3) << "\" text-anchor=\"" << (left ? "end" : "start")
+    << "\" font-size=\"9\" fill=\"" << (hot ? "#a01010" : "#1a4d99")
+    << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << prob(p)
+    << "</text></g>\n";
 }
 
-inline std::string fmt(const char* f, double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
+/// Where on its first curve edge `c` puts its label, 0.25..0.75: edges leaving one strip,
+/// ordered by where they go, take turns, so neighbouring labels sit at different heights.
+inline double labelStagger(const LayeredLayout& lay, std::size_t c) {
+  const auto& me = lay.chains[c];
+  int rank = 0, count = 0;
+  for (const auto& other : lay.chains) {
+    if (other.front() != me.front()) continue;
+    ++count;
+    const double a = lay.x[static_cast<std::size_t>(other[1])],
+                 b = lay.x[static_cast<std::size_t>(me[1])];
+    rank += a < b || (a == b && &other < &me) ? 1 : 0;
+  }
+  return count < 2 ? 0.5 : 0.25 + 0.5 * rank / (count - 1);
+}
+
+/// The legend below the title: the box kinds and the path in a row, the short names beneath.
+/// Returns its width in px.
+inline double drawLegend(std::ostringstream& s, const PolicyPicture& pic) {
+  double x = 16;
+  auto box = [&](const char* fill, const char* stroke, const char* dash, const std::string& what) {
+    s << "<rect x=\"" << px(x) << "\" y=\"31\" width=\"22\" height=\"12\" rx=\"3\" fill=\"" << fill
+      << "\" stroke=\"" << stroke << "\"" << dash << "/><text x=\"" << px(x + 27) << "\" y=\"41\">"
+      << xmlEscape(what) << "</text>\n";
+    x += 27 + textWidth(what, 11) + 16;
+  };
+  box("#e8eef8", "#44546a", "", "belief: contact event, P(b)");
+  box("#fde8dc", "#b0522b", " stroke-dasharray=\"4,3\"", "open contingency");
+  box("#c8ecc0", "#2e7d32", "", "goal");
+  const std::string path =
+      "most likely path: " + std::to_string(pic.path.size()) + " beliefs, p = " + prob(pic.path_p);
+  s << "<line x1=\"" << px(x) << "\" y1=\"37\" x2=\"" << px(x + 22) << "\" y2=\"37\" stroke=\""
+    << pathColour() << "\" stroke-width=\"2.6\"/><text x=\"" << px(x + 27) << "\" y=\"41\">"
+    << xmlEscape(path) << "</text>\n";
+  double width = x + 27 + textWidth(path, 11) + 16;
+  std::string key = "numbers: transition probability (none: >= 0.995)";
+  for (const auto& [name, a] : pic.abbr) key += ",  " + a + " = " + name;
+  s << "<text x=\"16\" y=\"58\" fill=\"#1a4d99\">" << xmlEscape(key) << "</text>\n";
+  width = std::max(width, 32 + textWidth(key, 11));
+  return width;
 }
 
 }  // namespace detail
 
-struct PolicyDrawingStyle {
-  double node_width = 190.0, node_height = 58.0;  ///< px
-  double column_gap = 40.0, row_gap = 120.0;      ///< px
-};
-
-namespace detail {
-
-/// Longest-path layers from the root over reachable nodes (the graph is acyclic); the goal
-/// (node 0) last; −1 for unreachable nodes.
-inline std::vector<int> policyLayers(const nlohmann::ordered_json& nodes, int root) {
-  const int n = static_cast<int>(nodes.size());
-  std::vector<int> depth(static_cast<std::size_t>(n), -1);
-  if (root >= 0 && root < n) depth[static_cast<std::size_t>(root)] = 0;
-  for (int pass = 0; pass < n; ++pass) {
-    bool changed = false;
-    for (int u = 0; u < n; ++u) {
-      if (depth[static_cast<std::size_t>(u)] < 0 ||
-          !nodes[static_cast<std::size_t>(u)].contains("outcomes"))
-        continue;
-      for (const auto& o : nodes[static_cast<std::size_t>(u)]["outcomes"]) {
-        const int t = o.value("target", -1);
-        if (t < 0 || t >= n || t == 0) continue;
-        if (depth[static_cast<std::size_t>(t)] < depth[static_cast<std::size_t>(u)] + 1) {
-          depth[static_cast<std::size_t>(t)] = depth[static_cast<std::size_t>(u)] + 1;
-          changed = true;
-        }
-      }
-    }
-    if (!changed) break;
-  }
-  const int last = n > 0 ? *std::max_element(depth.begin(), depth.end()) : -1;
-  if (n > 0) depth[0] = last + 1;
-  return depth;
-}
-
-/// Node centres: one row per layer, each row centred in the width W (returned).
-inline double layoutPolicy(const std::vector<int>& depth, const PolicyDrawingStyle& st,
-                           std::vector<double>& cx, std::vector<double>& cy, double& H) {
-  const int n = static_cast<int>(depth.size());
-  std::map<int, std::vector<int>> rows;
-  for (int u = 0; u < n; ++u)
-    if (depth[static_cast<std::size_t>(u)] >= 0)
-      rows[depth[static_cast<std::size_t>(u)]].push_back(u);
-  std::size_t widest = 1;
-  for (const auto& [d, r] : rows) widest = std::max(widest, r.size());
-  const double W = 40.0 + static_cast<double>(widest) * (st.node_width + st.column_gap);
-  H = 90.0 + static_cast<double>(rows.size()) * (st.node_height + st.row_gap);
-  cx.assign(static_cast<std::size_t>(n), 0.0);
-  cy.assign(static_cast<std::size_t>(n), 0.0);
-  int row_index = 0;
-  for (const auto& [d, r] : rows) {
-    const double span = static_cast<double>(r.size()) * (st.node_width + st.column_gap);
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      cx[static_cast<std::size_t>(r[k])] =
-          (W - span) / 2 + (static_cast<double>(k) + 0.5) * (st.node_width + st.column_gap);
-      cy[static_cast<std::size_t>(r[k])] = 70.0 + row_index * (st.node_height + st.row_gap);
-    }
-    ++row_index;
-  }
-  return W;
-}
-
-/// One node: a box coloured by kind, its name and P, the observation it is entered by and its
-/// action.
-inline void drawPolicyNode(std::ostringstream& s, const nlohmann::ordered_json& nu, int u, int root,
-                           double cx, double cy, const PolicyDrawingStyle& st) {
-  const std::string kind = nu.value("kind", std::string());
-  const std::string fill = kind == "goal" ? "#d8f0d0" : kind == "open" ? "#fbe3d6" : "#e8eef8";
-  const std::string dash = kind == "open" ? " stroke-dasharray=\"5,3\"" : "";
-  const double x = cx - st.node_width / 2, y = cy - st.node_height / 2;
-  s << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << st.node_width << "\" height=\""
-    << st.node_height << "\" rx=\"8\" fill=\"" << fill << "\" stroke=\"#333\"" << dash << "/>\n";
-  std::string title = (u == root ? "b0" : u == 0 ? "b_g" : "b" + std::to_string(u));
-  title += "  " + kind + "  P=" + fmt("%.2f", nu.value("probability", 0.0));
-  s << "<text x=\"" << x + 8 << "\" y=\"" << y + 16 << "\" font-weight=\"bold\">"
-    << xmlEscape(title) << "</text>\n";
-  s << "<text x=\"" << x + 8 << "\" y=\"" << y + 32 << "\">"
-    << xmlEscape("in: " + nu.value("label", std::string())) << "</text>\n";
-  if (nu.contains("action"))
-    s << "<text x=\"" << x + 8 << "\" y=\"" << y + 48 << "\" fill=\"#7a3a00\">"
-      << xmlEscape("do: " + nu["action"].value("action", std::string())) << "</text>\n";
-}
-
-}  // namespace detail
-
-/// The plan's "policy" graph as an SVG document (throws std::invalid_argument without one).
+/// The plan's "policy" as an SVG document (std::invalid_argument naming the JSON path when it
+/// has none or it is malformed).
 inline std::string drawPolicy(const nlohmann::ordered_json& plan,
                               const PolicyDrawingStyle& st = {}) {
-  using Json = nlohmann::ordered_json;
-  if (!plan.is_object() || !plan.contains("policy") || !plan["policy"].contains("nodes"))
-    throw std::invalid_argument("plan/policy: missing (not a contingent plan)");
-  const Json& nodes = plan["policy"]["nodes"];
-  const int n = static_cast<int>(nodes.size());
-  const int root = plan["policy"].value("root", -1);
-  const std::vector<int> depth = detail::policyLayers(nodes, root);
-  std::vector<double> cx, cy;
-  double H = 0.0;
-  const double W = detail::layoutPolicy(depth, st, cx, cy, H);
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
-    << "<defs><marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" markerWidth=\"7\" "
-       "markerHeight=\"7\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"#555\"/></marker>"
-       "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<text x=\"20\" y=\"24\" font-size=\"14\">"
-    << detail::xmlEscape(plan.value("planner", std::string("policy")))
-    << " policy: P(&#960;) = " << detail::fmt("%.3f", plan.value("p_pi", 0.0)) << ", "
-    << detail::xmlEscape(plan.value("status", std::string())) << "</text>\n";
-  const double hh = st.node_height / 2;
-  // Edges first, under the boxes.
+  const detail::PolicyPicture pic = detail::policyPicture(plan, st);
+  const int n = static_cast<int>(pic.pv.nodes.size());
+  int layers = 0, open = 0, drawn = 0;
+  for (int l : pic.lay.layer) layers = std::max(layers, l + 1);
   for (int u = 0; u < n; ++u) {
-    const Json& nu = nodes[static_cast<std::size_t>(u)];
-    if (depth[static_cast<std::size_t>(u)] < 0 || !nu.contains("outcomes")) continue;
-    for (const auto& o : nu["outcomes"]) {
-      const int t = o.value("target", -1);
-      if (t < 0 || t >= n) continue;
-      const double x1 = cx[static_cast<std::size_t>(u)], y1 = cy[static_cast<std::size_t>(u)] + hh;
-      const double x2 = cx[static_cast<std::size_t>(t)], y2 = cy[static_cast<std::size_t>(t)] - hh;
-      s << "<line x1=\"" << x1 << "\" y1=\"" << y1 << "\" x2=\"" << x2 << "\" y2=\"" << y2
-        << "\" stroke=\"#555\" marker-end=\"url(#arrow)\"/>\n";
-      const double lx = x1 + 0.35 * (x2 - x1), ly = y1 + 0.35 * (y2 - y1);
-      s << "<text x=\"" << lx + 4 << "\" y=\"" << ly << "\" fill=\"#1a4d99\">"
-        << detail::xmlEscape(o.value("label", std::string("?"))) << " ("
-        << detail::fmt("%.2f", o.value("probability", 0.0)) << ")</text>\n";
+    drawn += pic.run_of[static_cast<std::size_t>(u)] >= 0 ? 1 : 0;
+    open += pic.pv.nodes[static_cast<std::size_t>(u)].kind == "open" ? 1 : 0;
+  }
+  std::ostringstream body;
+  std::string title =
+      (plan.contains("planner") && plan["planner"].is_string() ? plan["planner"].get<std::string>()
+                                                               : std::string("contingent")) +
+      " policy: P(\xCF\x80) = ";
+  title += plan.contains("p_pi") && plan["p_pi"].is_number()
+               ? detail::prob(plan["p_pi"].get<double>())
+               : std::string("?");
+  if (plan.contains("status") && plan["status"].is_string())
+    title += ", " + plan["status"].get<std::string>();
+  title += "; " + std::to_string(n) + " beliefs (" + std::to_string(open) + " open) in " +
+           std::to_string(layers) + " layers";
+  if (drawn < n) title += ", " + std::to_string(n - drawn) + " not reachable from b0 (not drawn)";
+  body << "<text x=\"16\" y=\"20\" font-size=\"14\">" << xmlEscape(title) << "</text>\n";
+  const double legend_w = detail::drawLegend(body, pic);
+  for (std::size_t c = 0; c < pic.lay.chains.size(); ++c)
+    detail::drawEdge(body, pic, pic.lay.chains[c], detail::labelStagger(pic.lay, c), st);
+  for (const auto& run : pic.runs) {
+    if (pic.run_of[static_cast<std::size_t>(run.front())] < 0) continue;
+    for (std::size_t k = 0; k < run.size(); ++k) {
+      if (k > 0) detail::drawLink(body, pic, run[k - 1], run[k], st);
+      detail::drawCell(body, pic, run[k], st);
     }
   }
-  for (int u = 0; u < n; ++u)
-    if (depth[static_cast<std::size_t>(u)] >= 0)
-      detail::drawPolicyNode(s, nodes[static_cast<std::size_t>(u)], u, root,
-                             cx[static_cast<std::size_t>(u)], cy[static_cast<std::size_t>(u)], st);
-  s << "</svg>\n";
+  const double w =
+      std::ceil(std::max({pic.lay.total_width, legend_w, 16 + detail::textWidth(title, 14) + 16}));
+  const double h = std::ceil(st.top + layers * (st.cell_height + st.layer_gap) - st.layer_gap + 16);
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << detail::px(w) << "\" height=\""
+    << detail::px(h) << "\" viewBox=\"0 0 " << detail::px(w) << " " << detail::px(h)
+    << "\" font-family=\"sans-serif\" font-size=\"11\">\n<defs>";
+  for (const auto& [id, colour] :
+       {std::pair{"arrow", "#666"}, std::pair{"hot", detail::pathColour()}})
+    s << "<marker id=\"" << id
+      << "\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" markerWidth=\"6\" "
+      << "markerHeight=\"6\" markerUnits=\"userSpaceOnUse\" orient=\"auto\"><path d=\"M0,0 L10,5 "
+         "L0,10 z\" fill=\""
+      << colour << "\"/></marker>";
+  s << "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    << body.str() << "</svg>\n";
   return s.str();
 }
 
