@@ -7,18 +7,22 @@
 // Drawn from the plan JSON alone (so `ece plan --svg` and the docs draw the same), like the
 // paper's real-robot policy figure: every belief is a small box labelled by the contact event it
 // is entered by ("LT", "LT,RF", "free"; body names shortened to initials, the full names in the
-// legend and in a <title> tooltip) with P(b) beneath. A run of beliefs without a contingency is
-// one horizontal strip (arrows between boxes, the probability shown when below 0.995), so the
-// graph gets a layer per branching rather than per action. The strips are laid out by
-// detail/policy_layout.hpp (longest-path layers, barycentre crossing reduction, isotonic x);
-// edges carry the transition probability, open contingencies are dashed, the goal green, and the
-// most likely path (from b0 the outcome with the largest p * P(target) until the goal) red.
+// legend and in a <title> tooltip; a label over 12 characters is cut with "…") with P(b)
+// beneath. A run of beliefs without a contingency is one horizontal strip (arrows between boxes,
+// the probability shown when below 0.995), so the graph gets a layer per branching rather than
+// per action; a run wider than PolicyDrawingStyle::max_strip_width (640 px) goes on in the next
+// layer. The strips are laid out by detail/policy_layout.hpp (longest-path layers, barycentre
+// crossing reduction, isotonic x) and their edges routed by detail/policy_edges.hpp: downward,
+// the edges of one box side by side, each labelled by its transition probability where the label
+// covers no box, no other label and, where there is room, no line. Open contingencies are
+// dashed, goals green, and the most likely path (from b0 the outcome with the largest
+// p * P(target) until the goal) red.
 //
-// Size: a policy whose strips fall into L layers is 70 + 74 L - 28 px tall; it is as wide as
-// the widest layer packed (16 px margins, 12 px gaps, 8 px per edge passing through) or the
-// legend. A box is at most 12 characters wide (~90 px). The gripper_pomdp and wam_wall policies
-// (~50 nodes) are ~1000x1000 px and ~700x500 px; a policy of n nodes is never taller than
-// 42 + 74 n px, and 40-80-node policies of real planners stay within about 1600x1200 px.
+// Size: a policy whose strips fall into L layers is 42 + 74 L px tall; it is as wide as the
+// widest layer packed (16 px margins, 12 px gaps, 8 px per edge passing through), the title or
+// the legend. The ConCERRT policies (seed 1) of gripper_pomdp (50 beliefs), wam_wall (49) and
+// gripper_large_maze (90) are 851x1004, 1318x486 and 1289x1448 px (tests/viz/data); a denser
+// DAG gets more layers, never more than it has strips.
 // Same input bytes, same SVG bytes. Bad input throws std::invalid_argument naming the JSON path.
 #pragma once
 
@@ -26,8 +30,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "ece/viz/detail/policy_picture.hpp"
+#include "ece/viz/detail/policy_edges.hpp"
 #include "ece/viz/svg.hpp"
 #include "ece/viz/xml.hpp"
 
@@ -37,6 +43,10 @@ namespace detail {
 inline std::string px(double v) {
   return Canvas::num(v);
 }
+/// "1 belief", "3 beliefs": the count read aloud in the title and the legend.
+inline std::string counted(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
 
 /// One belief: a box (dashed when open, green for the goal, red outline on the path) with its
 /// contact label and P(b) beneath; the tooltip has the full label, the node and its action.
@@ -45,7 +55,8 @@ inline void drawCell(std::ostringstream& s, const PolicyPicture& pic, int u,
   const auto& node = pic.pv.nodes[static_cast<std::size_t>(u)];
   const auto [cx, cy] = cellCentre(pic, u, st);
   const double w = pic.cell_w[static_cast<std::size_t>(u)], h = st.cell_height;
-  const bool goal = u == pic.pv.goal, open = node.kind == "open";
+  // A planner may end a branch in a goal node of its own besides plan/policy/goal_node.
+  const bool goal = u == pic.pv.goal || node.kind == "goal", open = node.kind == "open";
   const std::string fill = goal ? "#c8ecc0" : open ? "#fde8dc" : "#e8eef8";
   std::string stroke = goal ? "#2e7d32" : open ? "#b0522b" : "#44546a";
   double sw = u == pic.pv.root ? 1.8 : 1.0;
@@ -71,39 +82,31 @@ inline void drawCell(std::ostringstream& s, const PolicyPicture& pic, int u,
 /// The arrow between neighbouring boxes of a strip, with its probability when below 0.995.
 inline void drawLink(std::ostringstream& s, const PolicyPicture& pic, int u, int v,
                      const PolicyDrawingStyle& st) {
-  const auto [ux, uy] = cellCentre(pic, u, st);
-  const auto [vx, vy] = cellCentre(pic, v, st);
-  const double x1 = ux + pic.cell_w[static_cast<std::size_t>(u)] / 2;
-  const double x2 = vx - pic.cell_w[static_cast<std::size_t>(v)] / 2;
+  const Box a = cellBox(pic, u, st), b = cellBox(pic, v, st);
+  const double y = (a.y0 + a.y1) / 2;
   const bool hot = pic.path_edges.count({u, v}) > 0;
-  s << "<line x1=\"" << px(x1) << "\" y1=\"" << px(uy) << "\" x2=\"" << px(x2) << "\" y2=\""
-    << px(vy) << "\" stroke=\"" << (hot ? pathColour() : "#666") << "\" stroke-width=\""
+  s << "<line x1=\"" << px(a.x1) << "\" y1=\"" << px(y) << "\" x2=\"" << px(b.x0) << "\" y2=\""
+    << px(y) << "\" stroke=\"" << (hot ? pathColour() : "#666") << "\" stroke-width=\""
     << (hot ? "2.4" : "1.2") << "\" marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/>\n";
   const double p = linkProbability(pic.pv, u, v);
+  const auto [lx, ly] = linkLabelAt(pic, u, v, st);
   if (p < 0.995)
-    s << "<text x=\"" << px((x1 + x2) / 2) << "\" y=\"" << px(uy - st.cell_height / 2 + 2)
+    s << "<text x=\"" << px(lx) << "\" y=\"" << px(ly)
       << "\" text-anchor=\"middle\" font-size=\"8.5\" fill=\"#1a4d99\">" << prob(p) << "</text>\n";
 }
 
-/// An edge between strips: a vertical-tangent curve through its dummies (straight through each
-/// layer it passes), the probability near its start.
-inline void drawEdge(std::ostringstream& s, const PolicyPicture& pic, const std::vector<int>& chain,
-                     double t, const PolicyDrawingStyle& st) {
-  const auto& lay = pic.lay;
-  const int u = pic.runs[static_cast<std::size_t>(chain.front())].back();
-  const int v = pic.runs[static_cast<std::size_t>(chain.back())].front();
-  const double h = st.cell_height / 2;
-  std::vector<std::pair<double, double>> pts;  // (x, y): leave u, pass dummies, enter v
-  auto [ux, uy] = cellCentre(pic, u, st);
-  pts.emplace_back(ux, uy + h);
-  for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
-    const auto d = static_cast<std::size_t>(chain[k]);
-    const double y = st.top + lay.layer[d] * (st.cell_height + st.layer_gap) + h;
-    pts.emplace_back(lay.x[d], y - h);
-    pts.emplace_back(lay.x[d], y + h);
-  }
-  auto [vx, vy] = cellCentre(pic, v, st);
-  pts.emplace_back(vx, vy - h - 1);
+inline std::string edgeTitle(const PolicyPicture& pic, int u, int v) {
+  return "node " + std::to_string(u) + " -> " + std::to_string(v) +
+         ": p = " + prob(linkProbability(pic.pv, u, v));
+}
+
+/// An edge between strips: a vertical-tangent curve between layers, straight through each layer
+/// it passes, dashed into an open contingency; its label is drawn later, above every line.
+inline void drawEdge(std::ostringstream& s, const PolicyPicture& pic, std::size_t c,
+                     const PolicyDrawingStyle& st) {
+  const int u = pic.runs[static_cast<std::size_t>(pic.lay.chains[c].front())].back();
+  const int v = pic.runs[static_cast<std::size_t>(pic.lay.chains[c].back())].front();
+  const auto pts = edgePoints(pic, c, st);
   std::ostringstream d;
   d << "M" << px(pts[0].first) << "," << px(pts[0].second);
   for (std::size_t k = 1; k < pts.size(); ++k) {
@@ -117,39 +120,24 @@ inline void drawEdge(std::ostringstream& s, const PolicyPicture& pic, const std:
         << px(y1);
   }
   const bool hot = pic.path_edges.count({u, v}) > 0;
-  const double p = linkProbability(pic.pv, u, v);
-  s << "<g><title>"
-    << xmlEscape("node " + std::to_string(u) + " -> " + std::to_string(v) + ": p = " + prob(p))
-    << "</title><path d=\"" << d.str() << "\" fill=\"none\" stroke=\""
-    << (hot ? pathColour() : "#777") << "\" stroke-width=\"" << (hot ? "2.6" : "1.1") << "\""
+  s << "<g><title>" << xmlEscape(edgeTitle(pic, u, v)) << "</title><path d=\"" << d.str()
+    << "\" fill=\"none\" stroke=\"" << (hot ? pathColour() : "#777") << "\" stroke-width=\""
+    << (hot ? "2.6" : "1.1") << "\""
     << (pic.pv.nodes[static_cast<std::size_t>(v)].kind == "open" ? " stroke-dasharray=\"4,3\"" : "")
-    << " marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/>";
-  // The label at t of the first curve (staggered by the caller among the edges leaving one
-  // box), on the outer side of an edge that turns, so that those labels do not overlap.
-  const auto [x0, y0] = pts[0];
-  const auto [x1, y1] = pts[1];
-  const double sx = 3 * t * t - 2 * t * t * t, sy = 1.5 * t - 1.5 * t * t + t * t * t;
-  const bool left = x1 < x0 - 2;
-  s << "<text x=\"" << px(x0 + sx * (x1 - x0) + (left ? -3 : 3)) << "\" y=\""
-    << px(y0 + sy * (y1 - y0) + 3) << "\" text-anchor=\"" << (left ? "end" : "start")
-    << "\" font-size=\"9\" fill=\"" << (hot ? "#a01010" : "#1a4d99")
-    << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">" << prob(p)
-    << "</text></g>\n";
+    << " marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/></g>\n";
 }
 
-/// Where on its first curve edge `c` puts its label, 0.25..0.75: edges leaving one strip,
-/// ordered by where they go, take turns, so neighbouring labels sit at different heights.
-inline double labelStagger(const LayeredLayout& lay, std::size_t c) {
-  const auto& me = lay.chains[c];
-  int rank = 0, count = 0;
-  for (const auto& other : lay.chains) {
-    if (other.front() != me.front()) continue;
-    ++count;
-    const double a = lay.x[static_cast<std::size_t>(other[1])],
-                 b = lay.x[static_cast<std::size_t>(me[1])];
-    rank += a < b || (a == b && &other < &me) ? 1 : 0;
-  }
-  return count < 2 ? 0.5 : 0.25 + 0.5 * rank / (count - 1);
+/// An edge's probability, white-haloed so that it stays legible over the lines it sits on.
+inline void drawEdgeLabel(std::ostringstream& s, const PolicyPicture& pic, const EdgeLabel& l) {
+  const bool hot = pic.path_edges.count({l.from, l.to}) > 0;
+  s << "<g><title>" << xmlEscape(edgeTitle(pic, l.from, l.to)) << "</title><text x=\"" << px(l.x)
+    << "\" y=\"" << px(l.y) << "\" text-anchor=\""
+    << (l.anchor < 0    ? "end"
+        : l.anchor == 0 ? "middle"
+                        : "start")
+    << "\" font-size=\"9\" fill=\"" << (hot ? "#a01010" : "#1a4d99")
+    << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
+    << prob(linkProbability(pic.pv, l.from, l.to)) << "</text></g>\n";
 }
 
 /// The legend below the title: the box kinds and the path in a row, the short names beneath.
@@ -166,7 +154,7 @@ inline double drawLegend(std::ostringstream& s, const PolicyPicture& pic) {
   box("#fde8dc", "#b0522b", " stroke-dasharray=\"4,3\"", "open contingency");
   box("#c8ecc0", "#2e7d32", "", "goal");
   const std::string path =
-      "most likely path: " + std::to_string(pic.path.size()) + " beliefs, p = " + prob(pic.path_p);
+      "most likely path: " + counted(pic.path.size(), "belief") + ", p = " + prob(pic.path_p);
   s << "<line x1=\"" << px(x) << "\" y1=\"37\" x2=\"" << px(x + 22) << "\" y2=\"37\" stroke=\""
     << pathColour() << "\" stroke-width=\"2.6\"/><text x=\"" << px(x + 27) << "\" y=\"41\">"
     << xmlEscape(path) << "</text>\n";
@@ -202,13 +190,13 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
                : std::string("?");
   if (plan.contains("status") && plan["status"].is_string())
     title += ", " + plan["status"].get<std::string>();
-  title += "; " + std::to_string(n) + " beliefs (" + std::to_string(open) + " open) in " +
-           std::to_string(layers) + " layers";
+  title += "; " + detail::counted(static_cast<std::size_t>(n), "belief") + " (" +
+           std::to_string(open) + " open) in " +
+           detail::counted(static_cast<std::size_t>(layers), "layer");
   if (drawn < n) title += ", " + std::to_string(n - drawn) + " not reachable from b0 (not drawn)";
   body << "<text x=\"16\" y=\"20\" font-size=\"14\">" << xmlEscape(title) << "</text>\n";
   const double legend_w = detail::drawLegend(body, pic);
-  for (std::size_t c = 0; c < pic.lay.chains.size(); ++c)
-    detail::drawEdge(body, pic, pic.lay.chains[c], detail::labelStagger(pic.lay, c), st);
+  for (std::size_t c = 0; c < pic.lay.chains.size(); ++c) detail::drawEdge(body, pic, c, st);
   for (const auto& run : pic.runs) {
     if (pic.run_of[static_cast<std::size_t>(run.front())] < 0) continue;
     for (std::size_t k = 0; k < run.size(); ++k) {
@@ -216,6 +204,7 @@ inline std::string drawPolicy(const nlohmann::ordered_json& plan,
       detail::drawCell(body, pic, run[k], st);
     }
   }
+  for (const auto& label : detail::edgeLabels(pic, st)) detail::drawEdgeLabel(body, pic, label);
   const double w =
       std::ceil(std::max({pic.lay.total_width, legend_w, 16 + detail::textWidth(title, 14) + 16}));
   const double h = std::ceil(st.top + layers * (st.cell_height + st.layer_gap) - st.layer_gap + 16);

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace ece::viz::detail {

@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -44,14 +46,24 @@ using Json = nlohmann::ordered_json;
 
 inline int intField(const Json& j, const char* key, const std::string& where) {
   if (!j.contains(key)) throw std::invalid_argument(where + "/" + key + ": missing");
-  if (!j[key].is_number_integer())
+  // Range-checked as 64 bits first: get<int>() would wrap 2^32 + 1 into a valid node id.
+  if (!j[key].is_number_integer() || j[key].get<std::int64_t>() < INT_MIN ||
+      j[key].get<std::int64_t>() > INT_MAX)
     throw std::invalid_argument(where + "/" + key + ": expected an integer");
-  return j[key].get<int>();
+  return static_cast<int>(j[key].get<std::int64_t>());
 }
 inline double numberOr(const Json& j, const char* key, double fallback, const std::string& where) {
   if (!j.contains(key)) return fallback;
   if (!j[key].is_number()) throw std::invalid_argument(where + "/" + key + ": expected a number");
   return j[key].get<double>();
+}
+/// A probability: a number in [0, 1] (1e-9 of slack for the planners' rounding). The most
+/// likely path compares products of them, which a negative or huge value would turn around.
+inline double probabilityOr(const Json& j, const char* key, const std::string& where) {
+  const double p = numberOr(j, key, 0.0, where);
+  if (!(p >= -1e-9 && p <= 1.0 + 1e-9))
+    throw std::invalid_argument(where + "/" + key + ": " + j[key].dump() + " is not in [0, 1]");
+  return p;
 }
 inline std::string stringOr(const Json& j, const char* key, const std::string& fallback,
                             const std::string& where) {
@@ -67,7 +79,7 @@ inline PolicyNodeView readNode(const Json& nj, int i, int n, const std::string& 
   PolicyNodeView v;
   v.kind = stringOr(nj, "kind", nj.contains("outcomes") ? "connected" : "open", wi);
   v.label = stringOr(nj, "label", "", wi);
-  v.probability = numberOr(nj, "probability", 0.0, wi);
+  v.probability = probabilityOr(nj, "probability", wi);
   if (nj.contains("action") && nj["action"].is_object())
     v.action = stringOr(nj["action"], "action", "", wi + "/action");
   if (!nj.contains("outcomes")) return v;
@@ -81,7 +93,7 @@ inline PolicyNodeView readNode(const Json& nj, int i, int n, const std::string& 
     if (o.target < 0 || o.target >= n)
       throw std::invalid_argument(wk + "/target: " + std::to_string(o.target) +
                                   " is not a node (0.." + std::to_string(n - 1) + ")");
-    o.probability = numberOr(oj, "probability", 0.0, wk);
+    o.probability = probabilityOr(oj, "probability", wk);
     o.label = stringOr(oj, "label", "", wk);
     v.outcomes.push_back(std::move(o));
   }
@@ -146,7 +158,7 @@ inline std::vector<int> mostLikelyPath(const PolicyView& pv) {
   while (path.size() <= pv.nodes.size()) {  // acyclic, so this bound is never reached
     const auto& node = pv.nodes[static_cast<std::size_t>(path.back())];
     if (node.outcomes.empty() || path.back() == pv.goal) break;
-    const PolicyOutcomeView* best = nullptr;
+    const PolicyOutcomeView* best = &node.outcomes.front();
     double best_p = -1.0;
     for (const auto& o : node.outcomes) {
       const auto& t = pv.nodes[static_cast<std::size_t>(o.target)];

@@ -4,12 +4,13 @@
 //   const auto pic = ece::viz::detail::policyPicture(plan, ece::viz::PolicyDrawingStyle{});
 //   const auto [x, y] = ece::viz::detail::cellCentre(pic, node, style);   // px, -1 runs skipped
 //
-// Nodes become boxes in strips (policy_model.hpp's runs), the strips a layered graph
-// (policy_layout.hpp) whose ports are the first and last box, so edges leave a strip at its
-// last belief and enter at its first.
+// Nodes become boxes in strips (policy_model.hpp's runs, cut to max_strip_width), the strips a
+// layered graph (policy_layout.hpp) whose ports are the first and last box, so edges leave a
+// strip at its last belief and enter at its first.
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -28,6 +29,7 @@ struct PolicyDrawingStyle {
   double min_cell_width = 30.0;  ///< px
   std::size_t label_chars = 12;  ///< longer labels are cut with "…" (full text in the tooltip)
   double top = 70.0;             ///< px above the first layer (title and legend)
+  double max_strip_width = 640;  ///< px; a longer run of beliefs continues one layer lower
 };
 
 namespace detail {
@@ -81,6 +83,26 @@ inline double linkGap(double p) {
   return p < 0.995 ? 26.0 : 12.0;
 }
 
+/// Runs cut into strips no wider than `max_width` px (a long run of actions continues one layer
+/// lower, where the layout puts it under the end of the last piece): one long run must not set
+/// the width of the whole picture. A single box wider than that stays whole.
+inline std::vector<std::vector<int>> cutRuns(const PolicyPicture& pic, double max_width) {
+  std::vector<std::vector<int>> strips;
+  for (const auto& run : pic.runs) {
+    strips.emplace_back();
+    double x = 0.0;
+    for (int u : run) {
+      const double gap =
+          strips.back().empty() ? 0.0 : linkGap(linkProbability(pic.pv, strips.back().back(), u));
+      const double w = pic.cell_w[static_cast<std::size_t>(u)];
+      if (!strips.back().empty() && x + gap + w > max_width) strips.emplace_back(), x = 0.0;
+      x += (strips.back().empty() ? 0.0 : gap) + w;
+      strips.back().push_back(u);
+    }
+  }
+  return strips;
+}
+
 /// Boxes of every strip, placed left to right; the strips as layout input (ports at the ends).
 inline LayoutInput stripInput(PolicyPicture& pic, const PolicyDrawingStyle& st) {
   const std::size_t n = pic.pv.nodes.size();
@@ -88,15 +110,17 @@ inline LayoutInput stripInput(PolicyPicture& pic, const PolicyDrawingStyle& st) 
   pic.cell_x.assign(n, 0.0);
   pic.cell_w.assign(n, 0.0);
   pic.text.assign(n, "");
+  for (std::size_t u = 0; u < n; ++u) {
+    pic.text[u] = cutLabel(shortLabel(pic.pv.nodes[u].label, pic.abbr), st.label_chars);
+    pic.cell_w[u] = std::max(st.min_cell_width, textWidth(pic.text[u], 11.5) + 10);
+  }
+  pic.runs = cutRuns(pic, st.max_strip_width);
   LayoutInput in;
   for (std::size_t r = 0; r < pic.runs.size(); ++r) {
     double x = 0.0;
     for (std::size_t k = 0; k < pic.runs[r].size(); ++k) {
       const auto u = static_cast<std::size_t>(pic.runs[r][k]);
-      const auto& node = pic.pv.nodes[u];
       pic.run_of[u] = static_cast<int>(r);
-      pic.text[u] = cutLabel(shortLabel(node.label, pic.abbr), st.label_chars);
-      pic.cell_w[u] = std::max(st.min_cell_width, textWidth(pic.text[u], 11.5) + 10);
       if (k > 0) x += linkGap(linkProbability(pic.pv, pic.runs[r][k - 1], pic.runs[r][k]));
       pic.cell_x[u] = x + pic.cell_w[u] / 2;
       x += pic.cell_w[u];
