@@ -38,6 +38,7 @@ struct PlanOptions {
   double success_target = 0;     ///< with verify: restart until the verified rate reaches it
   double conformant_share = -1;  ///< contingent: the conformant counterpart first (< 0: off)
   bool json = false, verbose = false;
+  bool expand_by_mass = false;  ///< contingent: open beliefs by reach mass, not in turn
 };
 
 /// Apply the command-line overrides to the loaded problem.
@@ -117,6 +118,7 @@ void runPlan(const PlanOptions& o, bool seed_given) {
   if (o.time_limit >= 0) so.time_limit = o.time_limit;
   if (o.max_iterations >= 0) so.max_iterations = o.max_iterations;
   so.verbose = o.verbose;
+  so.expand_by_mass = o.expand_by_mass;
   so.interrupt = ece::cli::watchInterrupts();
   so.want_tree = !o.tree.empty() || !o.svg.empty() || !o.plan_svg.empty();
   so.uncertainty_space = o.space == "joint" ? ece::belief::UncertaintySpace::Joint
@@ -220,6 +222,9 @@ const ece::cli::Register reg{
       sub->add_option("--plan-svg", o->plan_svg, "Draw the plan alone with its particles (SVG)");
       sub->add_flag("--json", o->json, "Print a result document (JSON) on stdout");
       sub->add_flag("-v,--verbose", o->verbose, "Progress on stderr");
+      sub->add_flag("--expand-by-mass", o->expand_by_mass,
+                    "Contingent planners: expand the open belief drawn by the mass of fresh "
+                    "draws reaching it, not every open belief in turn (docs/contingent.md)");
       o->model.addTo(sub);
       sub->add_option("--gamma", o->gamma, "Override gamma")->check(CLI::Range(0.0, 1.0));
       sub->add_option("--particles", o->particles, "Override N")->check(CLI::PositiveNumber);

@@ -87,6 +87,7 @@ Json planJson(const P& planner) {
         {"refill", "with replacement from the part"},
         {"verification_particles", cs.verification_particles},
         {"mahalanobis_epsilon", cs.mahalanobis_epsilon}};
+    if (cs.expand_by_mass) j["partition"]["open_selection"] = "by reach mass";  // else: in turn
     j["policy"] = planning::policyGraphJson(planner.policy(), planner.context().robot());
     j["steps"] = Json::array();
   } else {

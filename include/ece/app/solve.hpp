@@ -40,6 +40,8 @@ struct SolveOptions {
   belief::UncertaintySpace uncertainty_space = belief::UncertaintySpace::Tool;
   /// Skip the collision probe on steps proven free (same plans; off to measure the saving).
   bool certified_steps = true;
+  /// Contingent planners: expand open beliefs by their reach mass (ContingentSettings).
+  bool expand_by_mass = false;
 };
 
 struct SolveResult {

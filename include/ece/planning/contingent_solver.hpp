@@ -42,6 +42,10 @@ struct ContingentSettings {
   /// A re-seeded open root keeps only the draws of its own observation (see reseed; off: with
   /// max_failures it gave no gain on gripper_pomdp σ 0.4 and lost the strict seed-1 solve).
   bool reseed_own_observation = false;
+  /// Issue option 2: each expansion goes to an open tree drawn with probability ∝ the mass of
+  /// fresh draws reaching its belief (plus a floor), not to every open tree in turn (Alg. 2
+  /// line 7, the default). Off by default: the paper's order, and the golden plans.
+  bool expand_by_mass = false;
 };
 
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
@@ -138,6 +142,8 @@ class ContingentSolver {
   bool verify(int fresh, int m);
   void keepVerified();
   std::vector<int> topologicalOrder() const;
+  std::vector<double> reachMass() const;
+  Entry* pickByMass();
   void reseed(int id, Particles ps);
 
   BeliefSpace<T> space_;

@@ -1,8 +1,10 @@
 // ece/planning/contingent_solver.hxx — ContingentSolver's loop (Algorithm 2 lines 1–11).
 #pragma once
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
+#include <vector>
 
 #include "ece/planning/contingent_solver.hpp"
 
@@ -31,10 +33,11 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
     bool any = false;
     const std::size_t n = forest_.size();
     for (std::size_t i = 0; i < n && !timeUp(ptc); ++i) {  // line 7: every b ∈ B_open
-      if (forest_[i]->solved) continue;
+      Entry* e = settings_.expand_by_mass ? pickByMass() : forest_[i].get();
+      if (e == nullptr || e->solved) continue;
       any = true;
       space_.countIteration();
-      expand(*forest_[i]);  // lines 8–11
+      expand(*e);  // lines 8–11
       if (graph_.coverage() >= 1.0 - 1e-9) return done(PlannerStatus::EXACT_SOLUTION);
     }
     if (!any) break;  // nothing open: the dropped mass cannot come back
@@ -53,6 +56,44 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
                                                           : PlannerStatus::TIMEOUT);
   if (reserved) ptc.stop(core::StopReason::TimeLimit);
   return s;
+}
+
+/// Per policy node, the share of fresh draws of b_0 that π brings there: 1 at the root, pushed
+/// down the verified outcome probabilities in topological order (a node with several parents
+/// sums them).
+template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
+std::vector<double> ContingentSolver<T, E, P>::reachMass() const {
+  std::vector<double> reach(static_cast<std::size_t>(graph_.size()), 0.0);
+  if (graph_.root() < 0) return reach;
+  reach[static_cast<std::size_t>(graph_.root())] = 1.0;
+  for (int u : topologicalOrder())
+    for (const auto& o : graph_.node(u).outcomes)
+      reach[static_cast<std::size_t>(o.target)] +=
+          reach[static_cast<std::size_t>(u)] * o.probability;
+  return reach;
+}
+
+/// An unsolved tree drawn with probability ∝ its open belief's reach mass + a floor (1 % of the
+/// mean), so a tree whose belief no verified draw reaches yet is still expanded now and then.
+template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
+auto ContingentSolver<T, E, P>::pickByMass() -> Entry* {
+  const std::vector<double> reach = reachMass();
+  std::vector<double> w;
+  std::vector<Entry*> open;
+  double total = 0.0;
+  for (auto& e : forest_)
+    if (!e->solved) {
+      open.push_back(e.get());
+      w.push_back(reach[static_cast<std::size_t>(e->node)]);
+      total += w.back();
+    }
+  if (open.empty()) return nullptr;
+  const double floor = 0.01 * std::max(total, 1e-9) / double(open.size());
+  total += floor * double(open.size());
+  double x = belief::uniform01(space_.rng()) * total;
+  for (std::size_t k = 0; k < open.size(); ++k)
+    if ((x -= w[k] + floor) <= 0.0) return open[k];
+  return open.back();
 }
 
 /// The final P(π) from more draws (its own sampling error ≈ sqrt(P(1 − P)/M) shrinks), as many
