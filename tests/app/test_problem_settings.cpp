@@ -81,6 +81,10 @@ TEST_CASE("every planner field of a problem file reaches the solver") {
        [](const auto& p) {
          return seen(p, [](auto& pl) { return pl.partition().settings.probability_floor; });
        }},
+      {"slides", false,
+       [](const auto& p) {
+         return seen(p, [](auto& pl) { return pl.settings().slides ? 1.0 : 0.0; });
+       }},
       // Read by the run, not the solver's settings: the task's seed and the termination.
       {"seed", 42, [](const auto& p) { return static_cast<double>(solveCerrt(p).seed); }},
       {"max_iterations", 7,
@@ -117,4 +121,55 @@ TEST_CASE("plannerConfiguration maps every parsed field") {
   CHECK(c.partition.probability_floor == Approx(0.3));
   CHECK(c.planner.gamma_nn == Approx(0.55));
   CHECK(c.planner.gamma_action == Approx(0.55));
+}
+
+namespace {
+
+/// Tree edges of a solve whose action is a slide or a guarded slide (every tree of a forest).
+int slideEdges(const ece::scene::Problem& p, const std::string& planner) {
+  ea::SolveOptions o;
+  o.planner = planner;
+  o.want_tree = true;
+  o.max_iterations = 1500;
+  const auto r = ea::solveProblem(p, o);
+  int n = 0;
+  const auto count = [&](const nlohmann::ordered_json& vertices) {
+    for (const auto& v : vertices)
+      if (v.contains("edge")) {
+        const std::string a = v["edge"]["action"].get<std::string>();
+        n += a == "slide" || a == "guarded_slide";
+      }
+  };
+  count(r.tree["vertices"]);
+  if (r.tree.contains("trees"))
+    for (const auto& t : r.tree["trees"]) count(t);
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("planner.slides false: no tree of any expansion holds a slide") {
+  for (const char* planner : {"cerrt", "concerrt", "ceet"}) {
+    INFO(planner);
+    auto with = ece::io::loadProblem(kFile);
+    with.params.time_limit = 1e6;
+    REQUIRE(slideEdges(with, planner) > 0);  // the default slides on this problem
+    auto without = withField("slides", false);
+    without.params.time_limit = 1e6;
+    CHECK(slideEdges(without, planner) == 0);
+  }
+}
+
+TEST_CASE("planner.slides: a value that is not a boolean names the file, field and value") {
+  for (const auto& bad : {nlohmann::json("no"), nlohmann::json(0)}) {
+    INFO(bad.dump());
+    try {
+      withField("slides", bad);
+      FAIL("loaded");
+    } catch (const ece::io::LoadError& e) {
+      const std::string m = e.what();
+      CHECK_THAT(m, Catch::Contains("gripper_pomdp.json") && Catch::Contains("/planner/slides") &&
+                        Catch::Contains("expected true or false") && Catch::Contains(bad.dump()));
+    }
+  }
 }

@@ -43,6 +43,7 @@ inline PlannerConfiguration plannerConfiguration(const scene::PlannerParams& p) 
   c.planner.guarded_max_length = p.guarded_max_length;
   c.planner.beta_init = p.beta_init;
   c.planner.alpha = p.alpha;
+  c.planner.slides = p.slides;
   c.partition.branching_limit = p.branching_limit;
   c.partition.probability_floor = p.min_branch_probability;
   return c;

@@ -140,14 +140,15 @@ class RandomExpand {
 
   /// SELECT_ACTION (Alg. 1 line 6): in contact, slide with probability γ else connect; in free
   /// space, guarded move with probability γ else connect. A slide uses one of the reference
-  /// particle's contacts, chosen uniformly.
+  /// particle's contacts, chosen uniformly. Without slides (settings.slides false) the contact
+  /// action in contact is a guarded move too (it leaves the initial contact for the next one).
   typename T::Action selectAction(const Vertex<T>& near, const Configuration& q_rand,
                                   const typename T::Context& ctx, belief::Rng& rng) const {
     typename T::Action u;
     u.from = near.belief.mean;
     u.target = q_rand;
     const bool contact_action = belief::uniform01(rng) < settings_.gamma_action;
-    if (!near.inContact()) {
+    if (!near.inContact() || !settings_.slides) {
       u.type = contact_action ? policy::ActionType::GuardedMove : policy::ActionType::Connect;
       return u;
     }

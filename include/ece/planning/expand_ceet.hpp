@@ -188,11 +188,14 @@ class CeetExpand {
     if (guidance_.planar()) pull.z() = 0.0;
     const belief::ContactPoint* press = nullptr;
     double most = 0.0;
-    for (const auto& c : ref.contacts) {
-      const double d = c.normal.dot(pull);
-      if (d < most) {
-        most = d;
-        press = &c;
+    // Without slides no contact is pressed on: leave the surface (below).
+    if (settings_.slides) {
+      for (const auto& c : ref.contacts) {
+        const double d = c.normal.dot(pull);
+        if (d < most) {
+          most = d;
+          press = &c;
+        }
       }
     }
     if (press != nullptr) {

@@ -38,6 +38,9 @@ struct PlannerSettings {
   bool certified_steps = true;   ///< policy::SimulationSettings::certified_steps
   bool verbose = false;          ///< progress to stderr, a few times per second
   double progress_period = 0.5;  ///< seconds between progress lines
+  /// SELECT_ACTION may slide; false (a hand that cannot slide reliably, the paper's soft hand in
+  /// the tactile localisation experiment): in contact a guarded move or a connect instead.
+  bool slides = true;
 };
 
 template <class Configuration>

@@ -61,6 +61,7 @@ struct PlannerParams {
   double guarded_max_length = 0.0;      ///< cap of a guarded move in joint units (0: 10/δ steps)
   int branching_limit = 5;              ///< contingent planners: K
   double min_branch_probability = 0.1;  ///< contingent planners: floor on a part's share
+  bool slides = true;                   ///< SELECT_ACTION may choose slides (false: never)
 };
 
 struct Problem {

@@ -44,7 +44,7 @@ inline double angleScale(const Node& obj, bool revolute) {
 inline void parsePlanner(const Node& n, scene::PlannerParams& p) {
   n.allowOnly({"particles", "step", "gamma", "beta_init", "alpha", "goal_bias", "epsilon",
                "time_limit", "max_iterations", "seed", "guarded_max_length", "branching_limit",
-               "min_branch_probability"});
+               "min_branch_probability", "slides"});
   if (auto v = n.optional("particles")) p.particles = static_cast<int>(v->integer(1, 1 << 20));
   if (auto v = n.optional("step")) p.step = v->positive();
   if (auto v = n.optional("gamma")) p.gamma = v->inRange(0, 1);
@@ -60,6 +60,7 @@ inline void parsePlanner(const Node& n, scene::PlannerParams& p) {
   if (auto v = n.optional("branching_limit"))
     p.branching_limit = static_cast<int>(v->integer(1, 1 << 20));
   if (auto v = n.optional("min_branch_probability")) p.min_branch_probability = v->inRange(0, 1);
+  if (auto v = n.optional("slides")) p.slides = v->boolean();
 }
 
 /// The problem's "scene": a path resolved against the problem file, read from the disk or, with
