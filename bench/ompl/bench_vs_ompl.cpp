@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "common/comma_list.hpp"
 #include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 #include "ece/io/robot_factory.hpp"
@@ -386,14 +387,6 @@ void writeOmplLog(const std::string& file, const std::string& problem,
   }
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -432,9 +425,9 @@ int main(int argc, char** argv) {
       else if (args[i] == "--max-iterations")
         max_iterations = std::stoll(value());
       else if (args[i] == "--problems")
-        problems = split(value());
+        problems = ece::bench::commaList(value());
       else if (args[i] == "--planners")
-        planners = split(value());
+        planners = ece::bench::commaList(value());
       else if (args[i] == "--ompl-log")
         log_file = value();
       else if (args[i] == "--fixed-iterations")

@@ -19,12 +19,12 @@
 #include <cstdio>
 #include <exception>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
 
+#include "common/comma_list.hpp"
 #include "ece/app/execute_problem.hpp"
 #include "ece/app/shifted_problem.hpp"
 #include "ece/app/solve.hpp"
@@ -32,14 +32,6 @@
 #include "ece/stats/wilson.hpp"
 
 namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 struct Options {
   int seeds = 20;
@@ -73,10 +65,10 @@ bool parse(int argc, char** argv, Options& o) {
       } else if (k == "--radius") {
         o.radius = std::stod(v);
       } else if (k == "--planners") {
-        o.planners = split(v);
+        o.planners = ece::bench::commaList(v);
       } else if (k == "--shifts") {
         o.shifts.clear();
-        for (const auto& x : split(v)) o.shifts.push_back(std::stod(x));
+        for (const auto& x : ece::bench::commaList(v)) o.shifts.push_back(std::stod(x));
       } else if (k == "--problem") {
         o.problem = v;
       } else {

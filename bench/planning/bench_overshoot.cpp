@@ -12,22 +12,14 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/comma_list.hpp"
 #include "ece/app/solve.hpp"
 #include "ece/io/problem_io.hpp"
 
 namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 struct Cell {
   std::vector<double> over;  ///< seconds past the limit (0 when it returned in time)
@@ -51,13 +43,13 @@ int main(int argc, char** argv) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--limits") {
       limits.clear();
-      for (const auto& x : split(v)) limits.push_back(std::stod(x));
+      for (const auto& x : ece::bench::commaList(v)) limits.push_back(std::stod(x));
     } else if (k == "--seeds") {
       seeds = std::stoi(v);
     } else if (k == "--planners") {
-      planners = split(v);
+      planners = ece::bench::commaList(v);
     } else if (k == "--problems") {
-      problems = split(v);
+      problems = ece::bench::commaList(v);
     } else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
