@@ -59,8 +59,7 @@ Json executionOf(const scene::Problem& problem, Json plan, const CampaignSpec& s
   eo.trials = spec.trials;
   eo.seed = run.seed;
   eo.interrupt = interrupt;
-  const auto rep =
-      isPolicyPlan(plan) ? executePolicyJson(problem, plan, eo) : executePlan(problem, plan, eo);
+  const auto rep = executePlanOrPolicy(problem, plan, eo);
   cut = rep.interrupted;
   Json e;
   e["trials"] = rep.trials;

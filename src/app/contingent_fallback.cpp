@@ -27,8 +27,7 @@ ExecutionReport executeResult(const scene::Problem& problem, const SolveResult& 
   eo.trials = trials;
   eo.seed = seed;
   eo.interrupt = interrupt;
-  return isPolicyPlan(r.plan) ? executePolicyJson(problem, r.plan, eo)
-                              : executePlan(problem, r.plan, eo);
+  return executePlanOrPolicy(problem, r.plan, eo);
 }
 
 bool interrupted(const SolveOptions& o, const SolveResult& r) {

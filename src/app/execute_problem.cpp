@@ -154,4 +154,9 @@ ExecutionReport executePolicyJson(const scene::Problem& problem, const Json& pla
   });
 }
 
+ExecutionReport executePlanOrPolicy(const scene::Problem& problem, const Json& plan,
+                                    const ExecuteOptions& o) {
+  return isPolicyPlan(plan) ? executePolicyJson(problem, plan, o) : executePlan(problem, plan, o);
+}
+
 }  // namespace ece::app

@@ -3,8 +3,7 @@
 // Usage (link ece::app):
 //   ece::app::checkPlanMatches(problem, plan);        // robot, problem, status, goal
 //   ece::app::applyExecutionModel(plan, problem);     // the noise the plan was made for
-//   auto r = ece::app::isPolicyPlan(plan) ? ece::app::executePolicyJson(problem, plan, o)
-//                                         : ece::app::executePlan(problem, plan, o);
+//   auto r = ece::app::executePlanOrPolicy(problem, plan, o);  // either kind of plan file
 //   std::printf("%d/%d\n", r.successes, r.trials);
 //
 // The trials run through app/execution.hpp's loop with the problem's start, σ_init, goal, noise
@@ -32,5 +31,8 @@ ExecutionReport executePlan(const scene::Problem& problem, const planning::Json&
 /// Execute a contingent plan JSON ("policy") in a loaded problem.
 ExecutionReport executePolicyJson(const scene::Problem& problem, const planning::Json& plan,
                                   const ExecuteOptions& o);
+/// executePolicyJson for a policy, executePlan for a conformant plan.
+ExecutionReport executePlanOrPolicy(const scene::Problem& problem, const planning::Json& plan,
+                                    const ExecuteOptions& o);
 
 }  // namespace ece::app
