@@ -7,7 +7,7 @@
 
 # ece::core — the non-template code of geometry, scene, io and workspace, compiled once. Linking
 # it sets ECE_COMPILED_LIBRARY, so the headers only declare those functions (core/config.hpp).
-add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp core/sequencing.cpp
+add_library(ece_core STATIC core/geometry.cpp core/scene.cpp core/io.cpp core/workspace.cpp core/sequencing.cpp core/granular.cpp
                             core/io/urdf_robot.cpp core/io/urdf_bodies.cpp)
 add_library(ece::core ALIAS ece_core)
 # urdfdom is private (no public header names it); a static library still hands it to whoever

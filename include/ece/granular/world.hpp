@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "ece/core/config.hpp"
 #include "ece/geometry/shapes.hpp"
 #include "ece/granular/clump.hpp"
 #include "ece/granular/contact.hpp"
@@ -203,8 +204,12 @@ class World {
 
 }  // namespace ece::granular
 
+// Header-only: the members' bodies follow. Compiled (ECE_COMPILED_LIBRARY): ece::core holds
+// them (src/core/granular.cpp), so a unit that steps a world does not compile the stepper.
+#ifndef ECE_COMPILED_LIBRARY
 #include "ece/granular/detail/neighbors_impl.hpp"
 #include "ece/granular/detail/world_clump.hpp"
 #include "ece/granular/detail/world_contact.hpp"
 #include "ece/granular/detail/world_setup.hpp"
 #include "ece/granular/detail/world_step.hpp"
+#endif

@@ -10,11 +10,12 @@
 #include <cmath>
 #include <limits>
 
+#include "ece/core/config.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-inline bool World::neighborsStale() const {
+ECE_INLINE bool World::neighborsStale() const {
   if (x_ref_.size() != grains_.size()) return true;
   const double lim2 = 0.25 * skin_ * skin_;
   for (std::size_t i = 0; i < grains_.size(); ++i)
@@ -22,7 +23,7 @@ inline bool World::neighborsStale() const {
   return false;
 }
 
-inline void World::buildNeighbors() {
+ECE_INLINE void World::buildNeighbors() {
   double rmax = 0;
   for (const Grain& s : grains_) rmax = std::max(rmax, s.radius);
   skin_ = opt_.neighbor_skin * rmax;
@@ -36,7 +37,7 @@ inline void World::buildNeighbors() {
     allPairs();
 }
 
-inline void World::allPairs() {
+ECE_INLINE void World::allPairs() {
   const int n = static_cast<int>(grains_.size());
   for (int i = 0; i < n; ++i) {
     const Grain& si = grains_[static_cast<std::size_t>(i)];
@@ -49,7 +50,7 @@ inline void World::allPairs() {
   }
 }
 
-inline void World::gridPairs() {
+ECE_INLINE void World::gridPairs() {
   const int n = static_cast<int>(grains_.size());
   double rmax = 0;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;

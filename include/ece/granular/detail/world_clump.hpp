@@ -11,12 +11,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ece/core/config.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-inline int World::addClump(const ClumpModel& model, int material, const Vec3& x,
-                           const Eigen::Quaterniond& q, const Vec3& v, const Vec3& w) {
+ECE_INLINE int World::addClump(const ClumpModel& model, int material, const Vec3& x,
+                               const Eigen::Quaterniond& q, const Vec3& v, const Vec3& w) {
   if (model.offsets.empty() || model.offsets.size() != model.radii.size() || !(model.mass > 0) ||
       !(model.inertia.minCoeff() > 0))
     throw std::invalid_argument("World::addClump: model '" + model.name + "' is not set up");
@@ -49,7 +50,7 @@ inline int World::addClump(const ClumpModel& model, int material, const Vec3& x,
   return id;
 }
 
-inline void World::syncClump(int id) {
+ECE_INLINE void World::syncClump(int id) {
   Clump& c = clumps_.at(static_cast<std::size_t>(id));
   c.q.normalize();
   const Mat3 R = c.q.toRotationMatrix();
@@ -64,7 +65,7 @@ inline void World::syncClump(int id) {
 }
 
 // Members got no gravity in computeForces (they carry the clump's mass); the clump gets it once.
-inline void World::clumpForces() {
+ECE_INLINE void World::clumpForces() {
   for (Clump& c : clumps_) {
     c.force = c.mass * opt_.gravity;
     c.torque.setZero();
@@ -76,12 +77,12 @@ inline void World::clumpForces() {
   }
 }
 
-inline void World::clumpKick(Clump& c, double h) {
+ECE_INLINE void World::clumpKick(Clump& c, double h) {
   c.v += (h / c.mass) * c.force;
   c.L += h * c.torque;
 }
 
-inline void World::clumpDrift(Clump& c) {
+ECE_INLINE void World::clumpDrift(Clump& c) {
   c.x += dt_ * c.v;
   const Vec3 Lb0 = c.q.conjugate() * c.L;  // only for the sub-step count
   const double wmax = Lb0.cwiseQuotient(c.inertia).norm() * dt_;

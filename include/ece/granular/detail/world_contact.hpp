@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ece/core/config.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
@@ -34,7 +35,7 @@ inline void projectKeepLength(Vec3& v, const Vec3& n) {
 }
 }  // namespace detail
 
-inline ContactState& World::contactState(int i, int j, std::uint64_t key) {
+ECE_INLINE ContactState& World::contactState(int i, int j, std::uint64_t key) {
   const ContactState* old = prev_.find(key);
   ContactState& st = cur_.insert(key);
   if (old) {
@@ -58,9 +59,9 @@ inline ContactState& World::contactState(int i, int j, std::uint64_t key) {
 
 // Rolling and spinning: spring-dashpot-slider on the relative rotation (EPSD / SDS), with
 // k_r = 2.25 k_n arm^2 and a dashpot of rolling_damping times critical.
-inline void World::rollAndSpin(ContactState& st, const PairParams& p, const Vec3& n,
-                               const Vec3& w_rel, double r_star, double fn, double sq, double q4,
-                               Vec3& couple) const {
+ECE_INLINE void World::rollAndSpin(ContactState& st, const PairParams& p, const Vec3& n,
+                                   const Vec3& w_rel, double r_star, double fn, double sq,
+                                   double q4, Vec3& couple) const {
   const double arm_r = p.rolling_mu * r_star + p.rolling_arm;
   const double arm_s = p.spinning_mu * r_star + p.spinning_arm;
   if (!(fn > 0 && (arm_r > 0 || arm_s > 0))) {
@@ -100,9 +101,9 @@ inline void World::rollAndSpin(ContactState& st, const PairParams& p, const Vec3
 
 /// One contact of grain i (normal n from its centre into the other, overlap delta, lever a_i)
 /// against a grain j or a body (j < 0) moving with v_other / w_other at the contact point.
-inline void World::resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
-                           const Vec3& w_other, double r_star, int j, const PairParams& p,
-                           std::uint64_t key, Vec3& force, Vec3& torque_i, Vec3& couple) {
+ECE_INLINE void World::resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
+                               const Vec3& w_other, double r_star, int j, const PairParams& p,
+                               std::uint64_t key, Vec3& force, Vec3& torque_i, Vec3& couple) {
   const Grain& s = grains_[static_cast<std::size_t>(i)];
   const Vec3 vc = s.v + s.w.cross(a_i * n) - v_other;
   const double vn = vc.dot(n);  // > 0 while approaching
@@ -134,7 +135,7 @@ inline void World::resolve(int i, const Vec3& n, double delta, double a_i, const
   torque_i = a_i * n.cross(ft) + couple;
 }
 
-inline void World::grainGrain(int i, int j) {
+ECE_INLINE void World::grainGrain(int i, int j) {
   Grain& si = grains_[static_cast<std::size_t>(i)];
   Grain& sj = grains_[static_cast<std::size_t>(j)];
   const Vec3 d = sj.x - si.x;
@@ -157,7 +158,7 @@ inline void World::grainGrain(int i, int j) {
   torque_[static_cast<std::size_t>(j)] += aj * n.cross(f) - c;
 }
 
-inline void World::grainBody(int i, int bi) {
+ECE_INLINE void World::grainBody(int i, int bi) {
   Grain& s = grains_[static_cast<std::size_t>(i)];
   Body& b = bodies_[static_cast<std::size_t>(bi)];
   Vec3 n, pc;  // n: from the sphere centre into the body; pc: contact point on the surface

@@ -7,19 +7,20 @@
 #include <limits>
 #include <numbers>
 
+#include "ece/core/config.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-inline int World::addMaterial(const Material& m) {
+ECE_INLINE int World::addMaterial(const Material& m) {
   validate(m);
   if (finalized_) throw std::logic_error("World::addMaterial after finalize()");
   materials_.push_back(m);
   return static_cast<int>(materials_.size()) - 1;
 }
 
-inline int World::addGrain(const Vec3& x, double radius, int material, const Vec3& v,
-                           const Vec3& w) {
+ECE_INLINE int World::addGrain(const Vec3& x, double radius, int material, const Vec3& v,
+                               const Vec3& w) {
   if (!(radius > 0))
     throw std::invalid_argument("World::addGrain: radius = " + std::to_string(radius));
   if (material < 0 || material >= materialCount())
@@ -48,8 +49,8 @@ inline int World::addGrain(const Vec3& x, double radius, int material, const Vec
   return static_cast<int>(grains_.size()) - 1;
 }
 
-inline int World::addHalfSpace(const Vec3& point, const Vec3& normal, int material,
-                               std::string name) {
+ECE_INLINE int World::addHalfSpace(const Vec3& point, const Vec3& normal, int material,
+                                   std::string name) {
   if (material < 0 || material >= materialCount())
     throw std::invalid_argument("World::addHalfSpace: material = " + std::to_string(material));
   if (!(normal.norm() > 0)) throw std::invalid_argument("World::addHalfSpace: zero normal");
@@ -63,8 +64,8 @@ inline int World::addHalfSpace(const Vec3& point, const Vec3& normal, int materi
   return static_cast<int>(bodies_.size()) - 1;
 }
 
-inline int World::addBox(const Vec3& center, const Mat3& rotation, const Vec3& half_extents,
-                         int material, bool kinematic, std::string name) {
+ECE_INLINE int World::addBox(const Vec3& center, const Mat3& rotation, const Vec3& half_extents,
+                             int material, bool kinematic, std::string name) {
   if (material < 0 || material >= materialCount())
     throw std::invalid_argument("World::addBox: material = " + std::to_string(material));
   if (!(half_extents.minCoeff() > 0))
@@ -81,8 +82,8 @@ inline int World::addBox(const Vec3& center, const Mat3& rotation, const Vec3& h
   return static_cast<int>(bodies_.size()) - 1;
 }
 
-inline void World::setKinematicState(int body, const Vec3& center, const Mat3& rotation,
-                                     const Vec3& velocity, const Vec3& angular_velocity) {
+ECE_INLINE void World::setKinematicState(int body, const Vec3& center, const Mat3& rotation,
+                                         const Vec3& velocity, const Vec3& angular_velocity) {
   Body& b = bodies_.at(static_cast<std::size_t>(body));
   if (!b.kinematic)
     throw std::invalid_argument("World::setKinematicState: body '" + b.name + "' is static");
@@ -92,7 +93,7 @@ inline void World::setKinematicState(int body, const Vec3& center, const Mat3& r
   b.angular_velocity = angular_velocity;
 }
 
-inline void World::finalize() {
+ECE_INLINE void World::finalize() {
   if (grains_.empty()) throw std::logic_error("World::finalize: no spheres");
   const int m = materialCount();
   pairs_.assign(static_cast<std::size_t>(m * m), PairParams{});

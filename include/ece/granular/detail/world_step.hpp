@@ -6,11 +6,12 @@
 #include <cmath>
 #include <limits>
 
+#include "ece/core/config.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
 
-inline void World::growTables(std::size_t capacity) {
+ECE_INLINE void World::growTables(std::size_t capacity) {
   ContactTable bigger;
   bigger.reserve(capacity);
   prev_.forEach([&](std::uint64_t k, const ContactState& s) { bigger.insert(k) = s; });
@@ -18,7 +19,7 @@ inline void World::growTables(std::size_t capacity) {
   cur_.reserve(prev_.capacity());
 }
 
-inline void World::computeForces() {
+ECE_INLINE void World::computeForces() {
   // Grow the history tables between steps if they get crowded (rare; not per step).
   if (prev_.size() * 3 > prev_.capacity()) growTables(prev_.capacity() * 4);
   cur_.clear();
@@ -69,7 +70,7 @@ inline void World::computeForces() {
   forces_valid_ = true;
 }
 
-inline void World::step() {
+ECE_INLINE void World::step() {
   if (!finalized_) finalize();
   if (!forces_valid_) computeForces();
   // Velocity Verlet (kick-drift-kick, as LIGGGHTS nve/sphere); the velocity-dependent parts of
@@ -116,13 +117,13 @@ inline void World::step() {
   ++steps_;
 }
 
-inline void World::advance(double duration) {
+ECE_INLINE void World::advance(double duration) {
   if (!finalized_) finalize();
   const long k = std::lround(duration / dt_);
   for (long s = 0; s < k; ++s) step();
 }
 
-inline double World::kineticEnergy() const {
+ECE_INLINE double World::kineticEnergy() const {
   double e = 0;
   for (const Grain& s : grains_)
     if (s.clump < 0) e += 0.5 * s.mass * s.v.squaredNorm() + 0.5 * s.inertia * s.w.squaredNorm();
@@ -130,7 +131,7 @@ inline double World::kineticEnergy() const {
   return e;
 }
 
-inline double World::maxSpeed() const {
+ECE_INLINE double World::maxSpeed() const {
   double v = 0;
   for (const Grain& s : grains_) v = std::max(v, s.v.norm());
   return v;

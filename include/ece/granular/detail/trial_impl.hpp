@@ -1,0 +1,282 @@
+// ece/granular/detail/trial_impl.hpp — runTrial and its named phases (lower, slide, push, hold,
+// close, lift). Included by trial.hpp when header-only; compiled once in ece::core otherwise.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "ece/core/config.hpp"
+#include "ece/geometry/collision.hpp"
+#include "ece/geometry/shapes.hpp"
+#include "ece/granular/trial.hpp"
+
+namespace ece::granular {
+
+namespace detail {
+
+/// World options of a trial. With dt_scale != 1 the automatic dt is found first on a probe
+/// world: it depends only on the ball/surface pairs, so one ball and a table give it.
+inline WorldOptions trialWorldOptions(const TrialConfig& c) {
+  WorldOptions wo;
+  wo.rule = c.rule;
+  wo.dt = c.dt;
+  wo.max_impact_speed = 2.5;
+  if (c.rule == CombineRule::PyBullet) wo.linear_damping = wo.angular_damping = c.body_damping;
+  if (wo.dt <= 0 && c.dt_scale != 1.0) {
+    World probe(wo);
+    const int pb = probe.addMaterial(tennisBall(c.ball_mass, c.radius, c.kappa));
+    const int ps = probe.addMaterial(rigidSurface("surface"));
+    probe.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), ps);
+    probe.addGrain(Vec3(0, 0, 1), c.radius, pb);
+    probe.addGrain(Vec3(0, 0, 2), c.radius, pb);
+    probe.finalize();
+    wo.dt = probe.dt() * c.dt_scale;
+  }
+  return wo;
+}
+
+/// The paper's rolling/spinning 0.001 are Bullet lever arms; the physical rule reads them as
+/// mu_r = 0.001 / r.
+inline Material physicalReading(Material m, const TrialConfig& c) {
+  if (c.rule == CombineRule::Physical) m.rolling_friction = m.spinning_friction = 0.001 / c.radius;
+  return m;
+}
+
+inline PileSpec trialPileSpec(const TrialConfig& c) {
+  PileSpec spec;
+  spec.balls = c.balls;
+  spec.radius = c.radius;
+  spec.layout = c.layout;
+  spec.diagonal_approach = c.diagonal_approach;
+  return spec;
+}
+
+/// The state one trial's phases share: world, scene, hand and the hand's path so far.
+struct TrialRun {
+  const TrialConfig& c;
+  TrialResult& res;
+  World w;
+  int ball, surf;
+  PileSpec spec;
+  PileScene scene;
+  Shovel hand;
+  Vec3 d = Vec3::UnitX(), l = Vec3::UnitY();  ///< approach direction and its left normal
+  Vec3 tip = Vec3::Zero();                    ///< finger tip on the table
+  double yaw = 0.0;
+  double travelled = 0.0;  ///< along d since the slide began
+  double filt = 0.0;       ///< low-passed opposing contact force
+
+  // Member order is construction order: materials, then scene bodies, then the hand's boxes.
+  TrialRun(const TrialConfig& config, TrialResult& result)
+      : c(config),
+        res(result),
+        w(trialWorldOptions(config)),
+        ball(w.addMaterial(physicalReading(tennisBall(c.ball_mass, c.radius, c.kappa), c))),
+        surf(w.addMaterial(physicalReading(rigidSurface("surface"), c))),
+        spec(trialPileSpec(c)),
+        scene(buildScene(w, spec, surf)),
+        hand(w, surf, c.shovel) {}
+
+  void enableHand(bool on) {
+    for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.setEnabled(b, on);
+  }
+};
+
+// §7: "dropping the objects into a cube-like frame", settling, removing the frame, settling;
+// the hand is out of the world meanwhile. Every random draw of a trial happens here.
+inline void buildTrialPile(TrialRun& t, std::uint64_t seed) {
+  t.enableHand(false);
+  std::mt19937_64 rng(seed);
+  for (const Vec3& x : dropPositions(t.spec, t.scene.side, rng))
+    t.w.addGrain(x, t.c.radius, t.ball);
+  t.w.finalize();
+  t.res.dt = t.w.dt();
+  t.res.frame_side = t.scene.side;
+  t.res.settle_1 = settle(t.w, t.spec);
+  for (int f : t.scene.frame) t.w.setEnabled(f, false);
+  t.res.settle_2 = settle(t.w, t.spec);
+  if (t.c.keep_positions)
+    for (const Grain& s : t.w.grains()) t.res.before.push_back(s.x);
+}
+
+// Approach line through the frame centre (pile-centred) or through a perimeter ball at the
+// index-middle finger gap, i.e. W/4 left of the hand's centre line (object-centred, H2).
+inline void aimHand(TrialRun& t) {
+  const TrialConfig& c = t.c;
+  const PileScene& scene = t.scene;
+  t.d = scene.approach;
+  t.l = Vec3::UnitZ().cross(t.d);
+  const bool diag = std::abs(t.d.x()) < 0.99;
+  const double extent = diag ? scene.side / std::sqrt(2.0) : scene.side / 2;
+  double offset = 0.0;
+  if (c.object_centred) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Grain& s : t.w.grains()) {
+      const Vec3 q = s.x - scene.center;
+      if (s.x.z() > 1.5 * c.radius || std::abs(q.dot(t.l)) > scene.side / 4) continue;
+      if (q.dot(t.d) < best) {
+        best = q.dot(t.d);
+        offset = q.dot(t.l) - c.shovel.width / 4;
+      }
+    }
+  }
+  t.yaw = std::atan2(t.d.y(), t.d.x());
+  t.tip = scene.center + t.l * offset - t.d * (extent + c.start_gap);
+  t.enableHand(true);
+}
+
+// §7 strategy, step 1: lower the hand from 3 cm onto the table in front of the pile.
+inline void lower(TrialRun& t) {
+  const double h0 = 0.03;
+  const long n_lower = std::lround(h0 / t.c.speed / t.w.dt());
+  for (long k = 0; k < n_lower; ++k) {
+    t.hand.update(t.tip + Vec3(0, 0, h0 * (1.0 - static_cast<double>(k) / n_lower)), t.yaw, 0.0,
+                  Vec3(0, 0, -t.c.speed));
+    t.w.step();
+  }
+}
+
+/// Finger-tip corners within wall_stop of a wall: a rigid wall contact would exceed any force
+/// threshold, and kinematic-static contact is not simulated.
+inline bool nearWall(const TrialRun& t) {
+  const Vec3 front = t.tip + t.d * t.travelled;
+  const geometry::Sphere point{0.0};
+  for (int wi : t.scene.walls) {
+    const Body& b = t.w.body(wi);
+    geometry::Pose box = geometry::Pose::Identity();
+    box.linear() = b.rotation;
+    box.translation() = b.center;
+    for (double side : {-0.5, 0.5}) {
+      const geometry::Pose at(Eigen::Translation3d(front + t.l * (side * t.c.shovel.width)));
+      geometry::DistanceResult dr;
+      if (geometry::distance(point, at, geometry::Box{b.half_extents}, box, {}, dr) < t.c.wall_stop)
+        return true;
+    }
+  }
+  return false;
+}
+
+/// One slide step at c.speed along d; true (with res.stop_reason set) when the slide must stop:
+/// a 10 ms low-passed opposing contact force of force_limit, or a wall at the finger tip.
+inline bool slideStep(TrialRun& t) {
+  const double alpha = t.w.dt() / (0.01 + t.w.dt());
+  t.hand.update(t.tip + t.d * t.travelled, t.yaw, 0.0, t.d * t.c.speed);
+  t.w.step();
+  t.travelled += t.c.speed * t.w.dt();
+  t.filt += alpha * (-t.hand.contactForce().dot(t.d) - t.filt);
+  t.res.peak_force = std::max(t.res.peak_force, t.filt);
+  if (t.filt >= t.c.force_limit) {
+    t.res.stop_reason = "force";
+    return true;
+  }
+  if (nearWall(t)) {
+    t.res.stop_reason = "wall";
+    return true;
+  }
+  return false;
+}
+
+// §7 strategy, step 2: slide along the table at 0.1 m/s (alpha = beta = 0) over the start gap
+// up to where the frame's edge was. The stop tests of the push apply here already.
+inline bool slide(TrialRun& t) {
+  t.res.stop_reason = "distance";
+  const double gap = std::min(t.c.start_gap, t.c.slide);
+  while (t.travelled < gap)
+    if (slideStep(t)) return true;
+  return false;
+}
+
+// §7 strategy, step 2 continued: push on into the pile until 30 cm in all, a filtered opposing
+// contact force of 17 N, or the finger tip at a wall.
+inline void push(TrialRun& t, bool stopped) {
+  while (!stopped && t.travelled < t.c.slide) stopped = slideStep(t);
+  t.res.slide_distance = t.travelled;
+  t.tip += t.d * t.travelled;
+}
+
+// §7 strategy, holds: keep the hand still (closing angle phi) for T seconds.
+inline void hold(TrialRun& t, double T, double phi) {
+  const long n = std::lround(T / t.w.dt());
+  for (long k = 0; k < n; ++k) {
+    t.hand.update(t.tip, t.yaw, phi);
+    t.w.step();
+  }
+}
+
+// §7 roll success: some ball's centre of mass lies above the hand and off the table.
+inline void evaluateRoll(TrialRun& t) {
+  for (const Grain& s : t.w.grains())
+    if (t.hand.aboveHand(s.x) && s.x.z() > t.c.radius + 0.002) ++t.res.on_hand;
+  t.res.roll_success = t.res.on_hand > 0;
+  if (t.c.keep_positions)
+    for (const Grain& s : t.w.grains()) t.res.after.push_back(s.x);
+  t.res.hand_tip = t.tip;
+  t.res.hand_yaw = t.yaw;
+  t.res.hand_width = t.c.shovel.width;
+}
+
+/// Final closing angle: the finger plate turns tip-up by theta + 45 deg.
+inline double closedAngle(const TrialConfig& c) {
+  return c.shovel.theta + 45.0 * std::numbers::pi / 180.0;
+}
+
+// §7 grasp, "closing the fingers": rotate the finger plate tip-up about the knuckles in 0.5 s.
+inline void close(TrialRun& t) {
+  const double phi_end = closedAngle(t.c), t_close = 0.5;
+  const long n_close = std::lround(t_close / t.w.dt());
+  for (long k = 0; k < n_close; ++k) {
+    t.hand.update(t.tip, t.yaw, phi_end * static_cast<double>(k) / n_close, Vec3::Zero(),
+                  phi_end / t_close);
+    t.w.step();
+  }
+}
+
+// §7 grasp: lift the closed hand 10 cm in 0.5 s.
+inline void lift(TrialRun& t) {
+  const double phi_end = closedAngle(t.c), lift = 0.10, v_lift = 0.2;
+  const long n_lift = std::lround(lift / v_lift / t.w.dt());
+  for (long k = 0; k < n_lift; ++k) {
+    t.hand.update(t.tip + Vec3(0, 0, lift * static_cast<double>(k) / n_lift), t.yaw, phi_end,
+                  Vec3(0, 0, v_lift));
+    t.w.step();
+  }
+  t.tip += Vec3(0, 0, lift);
+}
+
+// §7 grasp success: every ball still 5 cm above the table is held.
+inline void evaluateGrasp(TrialRun& t) {
+  for (const Grain& s : t.w.grains())
+    if (s.x.z() > t.c.radius + 0.05) ++t.res.grasped;
+  t.res.sim_time = t.w.time();
+  t.res.sphere_steps = t.w.steps() * static_cast<long>(t.w.grains().size());
+}
+
+}  // namespace detail
+
+ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  TrialResult res;
+  res.seed = seed;
+  detail::TrialRun t(c, res);
+  detail::buildTrialPile(t, seed);
+  detail::aimHand(t);
+  detail::lower(t);
+  detail::push(t, detail::slide(t));
+  detail::hold(t, 0.3, 0.0);
+  detail::evaluateRoll(t);
+  detail::close(t);
+  detail::lift(t);
+  detail::hold(t, 0.5, detail::closedAngle(c));
+  detail::evaluateGrasp(t);
+  res.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace ece::granular
