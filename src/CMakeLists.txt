@@ -57,7 +57,7 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
 endforeach()
 
 add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp app/verified_solve.cpp app/contingent_fallback.cpp app/sequence_problem.cpp app/campaign_spec.cpp
-                           app/campaign_run.cpp app/campaign_report.cpp app/campaign_ompl_log.cpp
+                           app/shifted_problem.cpp app/campaign_run.cpp app/campaign_report.cpp app/campaign_ompl_log.cpp
                            ${_ece_app_generated})
 add_library(ece::app ALIAS ece_app)
 target_link_libraries(ece_app PUBLIC ece_core PRIVATE $<BUILD_INTERFACE:ece_warnings>)

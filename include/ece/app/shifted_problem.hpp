@@ -8,6 +8,9 @@
 //   auto moved = ece::app::withObstacleMoved(p, "box", {0, 0.04, 0});   // box and goal +4 cm y
 //   auto yawed = ece::app::withStartOffset(p, 0, -0.04 / 0.80);         // the same, as J1
 //   // both have σ_init = 0 (the start exact), ready for executePolicyJson.
+//
+// The two functions are compiled in ece::app (src/app/shifted_problem.cpp): each visits both
+// bundled robots and instantiates toolPointIk for them, which their callers compiled again.
 #pragma once
 
 #include <Eigen/Dense>
@@ -45,44 +48,11 @@ typename R::Configuration toolPointIk(const R& robot, typename R::Configuration 
 /// `p` with the obstacle `name` translated by `offset` (its surfaces with it, the rest of the
 /// scene unchanged), the goal configuration moved so that its tool point moves by `offset` too,
 /// and σ_init = 0 (the start exact). Throws std::invalid_argument for an unknown obstacle.
-inline scene::Problem withObstacleMoved(const scene::Problem& p, const std::string& name,
-                                        const geometry::Vec3& offset) {
-  std::vector<scene::Obstacle> obstacles(p.scene.obstacles().begin(), p.scene.obstacles().end());
-  int index = -1;
-  for (std::size_t i = 0; i < obstacles.size(); ++i)
-    if (obstacles[i].name == name) index = static_cast<int>(i);
-  if (index < 0)
-    throw std::invalid_argument("withObstacleMoved: no obstacle \"" + name + "\" in scene \"" +
-                                p.scene.name() + "\"");
-  obstacles[static_cast<std::size_t>(index)].pose.translation() += offset;
-  std::vector<scene::Surface> surfaces(p.scene.surfaces().begin(), p.scene.surfaces().end());
-  for (auto& s : surfaces) {
-    if (s.obstacle != index) continue;
-    s.point += offset;
-    for (auto& c : s.polygon) c += offset;
-  }
-  scene::Problem out = p;
-  out.scene = scene::Scene(p.scene.name(), std::move(obstacles), std::move(surfaces));
-  io::visitRobot(p.robot, [&](const auto& robot) {
-    using R = std::decay_t<decltype(robot)>;
-    const auto q = io::toConfiguration<R>(p.goal.configuration, "/goal/configuration");
-    const geometry::Vec3 target = robot.toolPose(q).translation() + offset;
-    out.goal.configuration = toolPointIk(robot, q, target);
-  });
-  out.start.sigma_init.setZero();
-  return out;
-}
+scene::Problem withObstacleMoved(const scene::Problem& p, const std::string& name,
+                                 const geometry::Vec3& offset);
 
 /// `p` with joint `joint` of the start mean moved by `delta` and σ_init = 0 (the start exact):
 /// an uncertain joint's true value (for J1 of an arm, the base yaw).
-inline scene::Problem withStartOffset(const scene::Problem& p, int joint, double delta) {
-  if (joint < 0 || joint >= p.start.mean.size())
-    throw std::invalid_argument("withStartOffset: joint " + std::to_string(joint) +
-                                " out of range");
-  scene::Problem out = p;
-  out.start.mean[joint] += delta;
-  out.start.sigma_init.setZero();
-  return out;
-}
+scene::Problem withStartOffset(const scene::Problem& p, int joint, double delta);
 
 }  // namespace ece::app
