@@ -1,6 +1,6 @@
 // ece/app/instances.hpp — what ece::app compiles once for every bundled robot × variant: the
-// composed planners' solveVariant, plan/tree JSON and policy executions, over the solvers of
-// app/solver_instances.hpp.
+// composed planners' solveVariant, plan/tree JSON and policy executions (and the one-particle
+// simulation they step with), over the solvers of app/solver_instances.hpp.
 //
 // Usage (any translation unit that links ece::app; app/problem_setup.hpp includes this):
 //   #include "ece/app/instances.hpp"
@@ -58,8 +58,17 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
       const ::ece::planning::PolicyGraph<::ece::app::ProblemTraits<R>>&,                    \
       const ::ece::planning::PlanningProblem<R::Configuration>&,                            \
       const ::ece::app::ExecuteOptions&)
+// One particle through one action (the step of that loop). Compiled here too: a caller that
+// simulates by hand (bench_variants' execution diagnosis) otherwise instantiates every local
+// policy's motion code for each robot again.
+#define ECE_APP_SIMULATE_PARTICLE(KW, R)                                               \
+  KW ::ece::policy::Simulated<R>                                                       \
+  ece::policy::simulateParticle<::ece::app::ProblemTraits<R>::Context>(                \
+      const ::ece::app::ProblemTraits<R>::Context&, const ::ece::belief::Particle<R>&, \
+      const ::ece::policy::Action<R>&, ::ece::belief::Rng&)
 #define ECE_APP_ROBOT_INSTANCES(KW, R)                      \
   ECE_APP_EXECUTE_POLICY(KW, R);                            \
+  ECE_APP_SIMULATE_PARTICLE(KW, R);                         \
   ECE_APP_SOLVE_VARIANT(KW, R, CerrtVariant);               \
   ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtVariant);            \
   ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtStrictVariant);      \
