@@ -76,9 +76,12 @@ configure_file(app/build_info.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/app/ece_build_
 target_include_directories(ece_app PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/app>)
 set_target_properties(ece_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CODE ON)
 
-# ece::viz — the compiled part of the drawing layer: charts and a campaign report's figures
-# (viz/chart.hpp, viz/campaign_plots.hpp). The scene, tree and policy drawings stay header-only.
-add_library(ece_viz STATIC viz/chart.cpp viz/campaign_plots.cpp)
+# ece::viz — the compiled part of the drawing layer: charts, a campaign report's figures and the
+# policy drawing (viz/chart.hpp, viz/campaign_plots.hpp, viz/draw_policy.hpp). Linking it sets
+# ECE_COMPILED_VIZ, so draw_policy.hpp only declares drawPolicy. The scene and tree drawings stay
+# header-only.
+add_library(ece_viz STATIC viz/chart.cpp viz/campaign_plots.cpp viz/draw_policy.cpp)
 add_library(ece::viz ALIAS ece_viz)
 target_link_libraries(ece_viz PUBLIC ece_app PRIVATE $<BUILD_INTERFACE:ece_warnings>)
+target_compile_definitions(ece_viz PUBLIC ECE_COMPILED_VIZ)
 set_target_properties(ece_viz PROPERTIES EXPORT_NAME viz POSITION_INDEPENDENT_CODE ON)

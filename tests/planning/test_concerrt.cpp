@@ -21,7 +21,10 @@ namespace {
 // The paper table's σ_motion 0.2 (the bundled file uses the original's 0.1): contingencies
 // matter more there, and these expectations were established at it.
 ece::scene::Problem gripper() {
-  auto p = ece::io::loadProblem(std::string(ECE_DATA_DIR) + "/problems/gripper_pomdp.json");
+  // Appended, not chained with +: GCC 12 warns falsely (-Warray-bounds) on string&& + literal
+  // when it inlines the concatenation (as test_guided.cpp).
+  std::string path = ECE_DATA_DIR;
+  auto p = ece::io::loadProblem(path.append("/problems/gripper_pomdp.json"));
   p.sigma_motion.setConstant(0.2);
   return p;
 }

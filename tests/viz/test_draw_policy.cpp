@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ece/viz/detail/policy_svg.hpp"
 #include "ece/viz/draw_policy.hpp"
 #include "policy_json.hpp"
 

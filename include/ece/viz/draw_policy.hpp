@@ -26,202 +26,32 @@
 // Same input bytes, same SVG bytes. Bad input throws std::invalid_argument naming the JSON path.
 #pragma once
 
-#include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <utility>
-#include <vector>
 
-#include "ece/viz/detail/policy_edges.hpp"
-#include "ece/viz/svg.hpp"
-#include "ece/viz/xml.hpp"
+#include "ece/viz/detail/policy_style.hpp"
+
+// Header-only (the default): drawPolicy is defined in this header. Compiled (ECE_COMPILED_VIZ,
+// set by the ece::viz target for everything that links it): it is compiled once in src/viz and
+// only declared here, so a unit that draws a policy does not compile the layout and SVG code at
+// -O3 again (it was 40 % of test_concerrt's object code). The picture's parts
+// (detail/policy_svg.hpp and what it includes) stay inline either way; a test of them includes
+// them.
+#ifdef ECE_COMPILED_VIZ
+#define ECE_VIZ_INLINE
+#else
+#define ECE_VIZ_INLINE inline
+#endif
 
 namespace ece::viz {
-namespace detail {
-
-inline std::string px(double v) {
-  return Canvas::num(v);
-}
-/// "1 belief", "3 beliefs": the count read aloud in the title and the legend.
-inline std::string counted(std::size_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
-
-/// One belief: a box (dashed when open, green for the goal, red outline on the path) with its
-/// contact label and P(b) beneath; the tooltip has the full label, the node and its action.
-inline void drawCell(std::ostringstream& s, const PolicyPicture& pic, int u,
-                     const PolicyDrawingStyle& st) {
-  const auto& node = pic.pv.nodes[static_cast<std::size_t>(u)];
-  const auto [cx, cy] = cellCentre(pic, u, st);
-  const double w = pic.cell_w[static_cast<std::size_t>(u)], h = st.cell_height;
-  // A planner may end a branch in a goal node of its own besides plan/policy/goal_node.
-  const bool goal = u == pic.pv.goal || node.kind == "goal", open = node.kind == "open";
-  const std::string fill = goal ? "#c8ecc0" : open ? "#fde8dc" : "#e8eef8";
-  std::string stroke = goal ? "#2e7d32" : open ? "#b0522b" : "#44546a";
-  double sw = u == pic.pv.root ? 1.8 : 1.0;
-  if (pic.on_path[static_cast<std::size_t>(u)]) stroke = pathColour(), sw = 2.4;
-  std::string tip = (u == pic.pv.root ? "b0 (start), node " : "node ") + std::to_string(u) + ": " +
-                    node.kind + ", P(b) = " + prob(node.probability) +
-                    "\nentered by: " + (node.label.empty() ? "-" : node.label);
-  if (!node.action.empty()) tip += "\naction: " + node.action;
-  s << "<g><title>" << xmlEscape(tip) << "</title><rect x=\"" << px(cx - w / 2) << "\" y=\""
-    << px(cy - h / 2) << "\" width=\"" << px(w) << "\" height=\"" << px(h) << "\" rx=\"5\" fill=\""
-    << fill << "\" stroke=\"" << stroke << "\" stroke-width=\"" << px(sw) << "\""
-    << (open ? " stroke-dasharray=\"4,3\"" : "") << "/>";
-  s << "<text x=\"" << px(cx) << "\" y=\"" << px(cy - 1) << "\" text-anchor=\"middle\""
-    << " font-size=\"11.5\" font-weight=\"bold\">"
-    << xmlEscape(pic.text[static_cast<std::size_t>(u)]) << "</text><text x=\"" << px(cx)
-    << "\" y=\"" << px(cy + 11) << "\" text-anchor=\"middle\""
-    << " font-size=\"9\" fill=\"#555\">" << prob(node.probability) << "</text></g>\n";
-  if (u == pic.pv.root)  // left of the box: above it is the legend
-    s << "<text x=\"" << px(cx - w / 2 - 2) << "\" y=\"" << px(cy + 4)
-      << "\" text-anchor=\"end\" font-size=\"10\" fill=\"#333\">b0</text>\n";
-}
-
-/// The arrow between neighbouring boxes of a strip, with its probability when below 0.995.
-inline void drawLink(std::ostringstream& s, const PolicyPicture& pic, int u, int v,
-                     const PolicyDrawingStyle& st) {
-  const Box a = cellBox(pic, u, st), b = cellBox(pic, v, st);
-  const double y = (a.y0 + a.y1) / 2;
-  const bool hot = pic.path_edges.count({u, v}) > 0;
-  s << "<line x1=\"" << px(a.x1) << "\" y1=\"" << px(y) << "\" x2=\"" << px(b.x0) << "\" y2=\""
-    << px(y) << "\" stroke=\"" << (hot ? pathColour() : "#666") << "\" stroke-width=\""
-    << (hot ? "2.4" : "1.2") << "\" marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/>\n";
-  const double p = linkProbability(pic.pv, u, v);
-  const auto [lx, ly] = linkLabelAt(pic, u, v, st);
-  if (p < 0.995)
-    s << "<text x=\"" << px(lx) << "\" y=\"" << px(ly)
-      << "\" text-anchor=\"middle\" font-size=\"8.5\" fill=\"#1a4d99\">" << prob(p) << "</text>\n";
-}
-
-inline std::string edgeTitle(const PolicyPicture& pic, int u, int v) {
-  return "node " + std::to_string(u) + " -> " + std::to_string(v) +
-         ": p = " + prob(linkProbability(pic.pv, u, v));
-}
-
-/// An edge between strips: a vertical-tangent curve between layers, straight through each layer
-/// it passes, dashed into an open contingency; its label is drawn later, above every line.
-inline void drawEdge(std::ostringstream& s, const PolicyPicture& pic, std::size_t c,
-                     const PolicyDrawingStyle& st) {
-  const int u = pic.runs[static_cast<std::size_t>(pic.lay.chains[c].front())].back();
-  const int v = pic.runs[static_cast<std::size_t>(pic.lay.chains[c].back())].front();
-  const auto pts = edgePoints(pic, c, st);
-  std::ostringstream d;
-  d << "M" << px(pts[0].first) << "," << px(pts[0].second);
-  for (std::size_t k = 1; k < pts.size(); ++k) {
-    const auto [x0, y0] = pts[k - 1];
-    const auto [x1, y1] = pts[k];
-    const double ym = (y0 + y1) / 2;
-    if (k % 2 == 0)  // through a layer
-      d << " L" << px(x1) << "," << px(y1);
-    else
-      d << " C" << px(x0) << "," << px(ym) << " " << px(x1) << "," << px(ym) << " " << px(x1) << ","
-        << px(y1);
-  }
-  const bool hot = pic.path_edges.count({u, v}) > 0;
-  s << "<g><title>" << xmlEscape(edgeTitle(pic, u, v)) << "</title><path d=\"" << d.str()
-    << "\" fill=\"none\" stroke=\"" << (hot ? pathColour() : "#777") << "\" stroke-width=\""
-    << (hot ? "2.6" : "1.1") << "\""
-    << (pic.pv.nodes[static_cast<std::size_t>(v)].kind == "open" ? " stroke-dasharray=\"4,3\"" : "")
-    << " marker-end=\"url(#" << (hot ? "hot" : "arrow") << ")\"/></g>\n";
-}
-
-/// An edge's probability, white-haloed so that it stays legible over the lines it sits on.
-inline void drawEdgeLabel(std::ostringstream& s, const PolicyPicture& pic, const EdgeLabel& l) {
-  const bool hot = pic.path_edges.count({l.from, l.to}) > 0;
-  s << "<g><title>" << xmlEscape(edgeTitle(pic, l.from, l.to)) << "</title><text x=\"" << px(l.x)
-    << "\" y=\"" << px(l.y) << "\" text-anchor=\""
-    << (l.anchor < 0    ? "end"
-        : l.anchor == 0 ? "middle"
-                        : "start")
-    << "\" font-size=\"9\" fill=\"" << (hot ? "#a01010" : "#1a4d99")
-    << "\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
-    << prob(linkProbability(pic.pv, l.from, l.to)) << "</text></g>\n";
-}
-
-/// The legend below the title: the box kinds and the path in a row, the short names beneath.
-/// Returns its width in px.
-inline double drawLegend(std::ostringstream& s, const PolicyPicture& pic) {
-  double x = 16;
-  auto box = [&](const char* fill, const char* stroke, const char* dash, const std::string& what) {
-    s << "<rect x=\"" << px(x) << "\" y=\"31\" width=\"22\" height=\"12\" rx=\"3\" fill=\"" << fill
-      << "\" stroke=\"" << stroke << "\"" << dash << "/><text x=\"" << px(x + 27) << "\" y=\"41\">"
-      << xmlEscape(what) << "</text>\n";
-    x += 27 + textWidth(what, 11) + 16;
-  };
-  box("#e8eef8", "#44546a", "", "belief: contact event, P(b)");
-  box("#fde8dc", "#b0522b", " stroke-dasharray=\"4,3\"", "open contingency");
-  box("#c8ecc0", "#2e7d32", "", "goal");
-  const std::string path =
-      "most likely path: " + counted(pic.path.size(), "belief") + ", p = " + prob(pic.path_p);
-  s << "<line x1=\"" << px(x) << "\" y1=\"37\" x2=\"" << px(x + 22) << "\" y2=\"37\" stroke=\""
-    << pathColour() << "\" stroke-width=\"2.6\"/><text x=\"" << px(x + 27) << "\" y=\"41\">"
-    << xmlEscape(path) << "</text>\n";
-  double width = x + 27 + textWidth(path, 11) + 16;
-  std::string key = "numbers: transition probability (none: >= 0.995)";
-  for (const auto& [name, a] : pic.abbr) key += ",  " + a + " = " + name;
-  s << "<text x=\"16\" y=\"58\" fill=\"#1a4d99\">" << xmlEscape(key) << "</text>\n";
-  width = std::max(width, 32 + textWidth(key, 11));
-  return width;
-}
-
-}  // namespace detail
 
 /// The plan's "policy" as an SVG document (std::invalid_argument naming the JSON path when it
 /// has none or it is malformed).
-inline std::string drawPolicy(const nlohmann::ordered_json& plan,
-                              const PolicyDrawingStyle& st = {}) {
-  const detail::PolicyPicture pic = detail::policyPicture(plan, st);
-  const int n = static_cast<int>(pic.pv.nodes.size());
-  int layers = 0, open = 0, drawn = 0;
-  for (int l : pic.lay.layer) layers = std::max(layers, l + 1);
-  for (int u = 0; u < n; ++u) {
-    drawn += pic.run_of[static_cast<std::size_t>(u)] >= 0 ? 1 : 0;
-    open += pic.pv.nodes[static_cast<std::size_t>(u)].kind == "open" ? 1 : 0;
-  }
-  std::ostringstream body;
-  std::string title =
-      (plan.contains("planner") && plan["planner"].is_string() ? plan["planner"].get<std::string>()
-                                                               : std::string("contingent")) +
-      " policy: P(\xCF\x80) = ";
-  title += plan.contains("p_pi") && plan["p_pi"].is_number()
-               ? detail::prob(plan["p_pi"].get<double>())
-               : std::string("?");
-  if (plan.contains("status") && plan["status"].is_string())
-    title += ", " + plan["status"].get<std::string>();
-  title += "; " + detail::counted(static_cast<std::size_t>(n), "belief") + " (" +
-           std::to_string(open) + " open) in " +
-           detail::counted(static_cast<std::size_t>(layers), "layer");
-  if (drawn < n) title += ", " + std::to_string(n - drawn) + " not reachable from b0 (not drawn)";
-  body << "<text x=\"16\" y=\"20\" font-size=\"14\">" << xmlEscape(title) << "</text>\n";
-  const double legend_w = detail::drawLegend(body, pic);
-  for (std::size_t c = 0; c < pic.lay.chains.size(); ++c) detail::drawEdge(body, pic, c, st);
-  for (const auto& run : pic.runs) {
-    if (pic.run_of[static_cast<std::size_t>(run.front())] < 0) continue;
-    for (std::size_t k = 0; k < run.size(); ++k) {
-      if (k > 0) detail::drawLink(body, pic, run[k - 1], run[k], st);
-      detail::drawCell(body, pic, run[k], st);
-    }
-  }
-  for (const auto& label : detail::edgeLabels(pic, st)) detail::drawEdgeLabel(body, pic, label);
-  const double w =
-      std::ceil(std::max({pic.lay.total_width, legend_w, 16 + detail::textWidth(title, 14) + 16}));
-  const double h = std::ceil(st.top + layers * (st.cell_height + st.layer_gap) - st.layer_gap + 16);
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << detail::px(w) << "\" height=\""
-    << detail::px(h) << "\" viewBox=\"0 0 " << detail::px(w) << " " << detail::px(h)
-    << "\" font-family=\"sans-serif\" font-size=\"11\">\n<defs>";
-  for (const auto& [id, colour] :
-       {std::pair{"arrow", "#666"}, std::pair{"hot", detail::pathColour()}})
-    s << "<marker id=\"" << id
-      << "\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" markerWidth=\"6\" "
-      << "markerHeight=\"6\" markerUnits=\"userSpaceOnUse\" orient=\"auto\"><path d=\"M0,0 L10,5 "
-         "L0,10 z\" fill=\""
-      << colour << "\"/></marker>";
-  s << "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << body.str() << "</svg>\n";
-  return s.str();
-}
+ECE_VIZ_INLINE std::string drawPolicy(const nlohmann::ordered_json& plan,
+                                      const PolicyDrawingStyle& st = {});
 
 }  // namespace ece::viz
+
+#ifndef ECE_COMPILED_VIZ
+#include "ece/viz/detail/draw_policy_impl.hpp"
+#endif
