@@ -5,6 +5,7 @@
 //   ece pile --order data/orders/lime.json --orders 50 --threads 2   # bin picking (order.hpp)
 //   ece pile --order data/orders/lime.json --orders 1 --svg-dir pics  # order 1's attempts drawn
 //   ece pile --order-report ball.json lime.json --plot R.svg  # R per object from --json results
+//   ece pile --force-field all --sims 100 --threads 2 --svg fields.svg  # force patterns in piles
 //
 // Progress goes to stderr, results to stdout (JSON with --json, a table otherwise). Each trial's
 // seed is mixSeed(seed, condition, trial) and is recorded; results do not depend on --threads.
@@ -23,6 +24,7 @@
 #include "ece/viz/draw_pile.hpp"
 #include "order_report.hpp"
 #include "pile_file.hpp"
+#include "pile_force_field.hpp"
 #include "pile_orders.hpp"
 
 namespace {
@@ -35,7 +37,31 @@ struct PileArgs : ece::cli::PileSettings {
   bool json = false;
   std::string svg, plot;
   int only = -1;
+  std::string force_field;
+  ece::cli::ForceFieldArgs ff;
 };
+
+/// `--force-field`: refuses the options of the other modes, then runs the fields.
+void runForceField(const PileArgs& a, const CLI::App& sub) {
+  for (const char* opt : {"--hypothesis", "--order", "--order-report", "--only", "--plot",
+                          "--trials", "--balls", "file"})
+    if (sub.count(opt) > 0)
+      throw std::invalid_argument(std::string("--force-field ") + a.force_field + ": " + opt +
+                                  " belongs to another mode of ece pile");
+  ece::granular::TrialConfig base = a.base;
+  base.rule = a.rule == "physical" ? ece::granular::CombineRule::Physical
+                                   : ece::granular::CombineRule::PyBullet;
+  base.kappa = a.kappa;
+  base.dt_scale = a.dt_scale;
+  ece::cli::ForceFieldArgs ff = a.ff;
+  ff.which = a.force_field;
+  ff.seed = a.seed;
+  ff.svg = a.svg;
+  ff.json = a.json;
+  ff.threads = a.threads > 0 ? a.threads
+                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  ece::cli::runForceFieldCommand(ff, base, std::cout);
+}
 
 /// Settings from the pile file where the command line did not give them.
 void mergeFile(PileArgs& a, const CLI::App& sub) {
@@ -143,8 +169,25 @@ const ece::cli::Register reg{
           ->check(CLI::Range(0.05, 0.6667));
       sub->add_option("--dt-scale", a->dt_scale, "multiply the automatic time step")
           ->check(CLI::Range(0.01, 5.0));
+      sub->add_option("--force-field", a->force_field,
+                      "force patterns in pushed piles: free_small, free_large, wall, corner or all")
+          ->check(CLI::IsMember({"free_small", "free_large", "wall", "corner", "all"}));
+      sub->add_option("--sims", a->ff.sims, "with --force-field: simulations per case")
+          ->check(CLI::Range(1, 100000));
+      sub->add_option("--cell", a->ff.cell, "with --force-field: grid cell side [m]")
+          ->check(CLI::Range(0.005, 0.1));
+      sub->add_option("--every", a->ff.every, "with --force-field: sample every K-th push step")
+          ->check(CLI::Range(1, 10000));
       sub->callback([a, sub] {
         try {
+          if (a->force_field.empty()) {
+            for (const char* opt : {"--sims", "--cell", "--every"})
+              if (sub->count(opt) > 0)
+                throw std::invalid_argument(std::string(opt) + ": needs --force-field CASE|all");
+          } else {
+            runForceField(*a, *sub);
+            return;
+          }
           mergeFile(*a, *sub);
           run(*a);
         } catch (const CLI::Error&) {

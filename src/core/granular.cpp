@@ -1,6 +1,8 @@
-// The granular world's stepper, a trial's phases, an order's attempts and a study's worker
-// threads, compiled once for ece::core (the headers declare them under ECE_COMPILED_LIBRARY).
+// The granular world's stepper, a trial's phases, the force-field recorder, an order's attempts and
+// a study's worker threads, compiled once for ece::core (the headers declare them under
+// ECE_COMPILED_LIBRARY).
 #include "ece/granular/detail/clump_impl.hpp"
+#include "ece/granular/detail/force_field_impl.hpp"
 #include "ece/granular/detail/neighbors_impl.hpp"
 #include "ece/granular/detail/order_impl.hpp"
 #include "ece/granular/detail/study_impl.hpp"

@@ -186,3 +186,11 @@ ece_cli_expect(plan_verify 0 "verified +[01][.0-9]* \\[[.0-9]+, [.0-9]+\\] \\([0
 ece_cli_expect(plan_verify_contingent 2 "--verify: planner \"concerrt\" is contingent" plan ${P}/gripper_pomdp.json --planner concerrt --verify 10)
 ece_cli_expect(plan_target_needs_verify 107 "--success-target requires --verify" plan ${P}/gripper_pomdp.json --success-target 0.9)
 ece_cli_expect(plan_verify_zero 105 "--verify: Value 0 not in range" plan ${P}/gripper_pomdp.json --verify 0)
+
+# Force patterns in pushed piles (`ece pile --force-field`, docs/granular.md): one simulation of
+# the wall case runs, prints its seed and writes the picture; bad values name the option.
+ece_cli_expect(pile_force_field_wall 0 "seed 3.*wall: 1 sims, roll [01], stops" pile --force-field wall --sims 1 --threads 1 --seed 3 --svg force_field_wall.svg)
+ece_cli_expect(pile_force_field_bad_case 1[0-9][0-9] "--force-field: kitchen not in" pile --force-field kitchen)
+ece_cli_expect(pile_force_field_zero_sims 1[0-9][0-9] "--sims: Value 0 not in range" pile --force-field all --sims 0)
+ece_cli_expect(pile_force_field_with_hypothesis 2 "--force-field wall: --hypothesis belongs to another mode" pile --force-field wall --hypothesis h1)
+ece_cli_expect(pile_sims_without_force_field 2 "--sims: needs --force-field" pile --hypothesis h1 --sims 3)

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,23 @@ inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t condition, std::u
   return sm(sm(sm(seed) + condition) + trial);
 }
 
+/// What an observer sees after each step of the slide and push phases (the hand moving along
+/// the approach direction). While an observer is given, the world records its contact forces
+/// by source during these phases (World::recordContactForces), which changes no result.
+struct SlideSample {
+  const World& world;
+  const PileScene& scene;
+  const Shovel& hand;
+  Vec3 tip;          ///< finger tip where this step left it (on the table)
+  double yaw;        ///< of the approach direction: the hand frame's x axis
+  double travelled;  ///< along the approach since the slide began [m]
+};
+using SlideObserver = std::function<void(const SlideSample&)>;
+
 /// One trial: pile, lower, slide, push, hold, roll test, close, lift, hold, grasp test.
-ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed);
+/// `observe`, if set, is called after every slide and push step and must only read.
+ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed,
+                                const SlideObserver& observe = {});
 
 }  // namespace ece::granular
 

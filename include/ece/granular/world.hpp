@@ -90,6 +90,12 @@ struct Body {
   std::string name;
 };
 
+/// One grain-body contact force of the last force pass (kept only while recording).
+struct GrainBodyForce {
+  int grain = 0, body = 0;
+  Vec3 force = Vec3::Zero();  ///< the body's force on the grain
+};
+
 struct WorldOptions {
   CombineRule rule = CombineRule::Physical;
   Vec3 gravity = Vec3(0, 0, -9.81);
@@ -159,6 +165,16 @@ class World {
   long newContacts() const { return new_contacts_; }   ///< contacts begun since construction
   long neighborRebuilds() const { return rebuilds_; }  ///< Verlet list builds so far
 
+  /// For observers (force_field.hpp): while on, each force pass also keeps every grain's sum of
+  /// grain-grain contact forces and the list of grain-body contact forces, split by source,
+  /// which the total force cannot give back. Only extra copies are written: the stepped state
+  /// is bit for bit the same either way.
+  void recordContactForces(bool on) { record_ = on; }
+  const std::vector<Vec3>& grainPairForces() const { return pair_force_; }
+  const std::vector<GrainBodyForce>& bodyContactForces() const { return body_log_; }
+  /// Total force on grain i from the last force pass, gravity included.
+  const Vec3& grainForce(int i) const { return force_.at(static_cast<std::size_t>(i)); }
+
  private:
   void resolve(int i, const Vec3& n, double delta, double a_i, const Vec3& v_other,
                const Vec3& w_other, double r_star, int j, const PairParams& p, std::uint64_t key,
@@ -200,6 +216,9 @@ class World {
   double dt_ = 0.0, time_ = 0.0;
   double lin_factor_ = 1.0, ang_factor_ = 1.0;
   long steps_ = 0, new_contacts_ = 0;
+  bool record_ = false;
+  std::vector<Vec3> pair_force_;          // while recording: grain-grain force sum per grain
+  std::vector<GrainBodyForce> body_log_;  // while recording: this pass's grain-body contacts
 };
 
 }  // namespace ece::granular

@@ -71,6 +71,7 @@ struct TrialRun {
   double yaw = 0.0;
   double travelled = 0.0;  ///< along d since the slide began
   double filt = 0.0;       ///< low-passed opposing contact force
+  const SlideObserver* observe = nullptr;
 
   // Member order is construction order: materials, then scene bodies, then the hand's boxes.
   TrialRun(const TrialConfig& config, TrialResult& result)
@@ -169,6 +170,8 @@ inline bool slideStep(TrialRun& t) {
   t.hand.update(t.tip + t.d * t.travelled, t.yaw, 0.0, t.d * t.c.speed);
   t.w.step();
   t.travelled += t.c.speed * t.w.dt();
+  if (t.observe)
+    (*t.observe)({t.w, t.scene, t.hand, t.tip + t.d * t.travelled, t.yaw, t.travelled});
   t.filt += alpha * (-t.hand.contactForce().dot(t.d) - t.filt);
   t.res.peak_force = std::max(t.res.peak_force, t.filt);
   if (t.filt >= t.c.force_limit) {
@@ -259,7 +262,8 @@ inline void evaluateGrasp(TrialRun& t) {
 
 }  // namespace detail
 
-ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed) {
+ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed,
+                                const SlideObserver& observe) {
   const auto wall0 = std::chrono::steady_clock::now();
   TrialResult res;
   res.seed = seed;
@@ -267,7 +271,13 @@ ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed) {
   detail::buildTrialPile(t, seed);
   detail::aimHand(t);
   detail::lower(t);
+  if (observe) {
+    t.observe = &observe;
+    t.w.recordContactForces(true);  // only for the observer; the stepping is unchanged
+  }
   detail::push(t, detail::slide(t));
+  t.w.recordContactForces(false);
+  t.observe = nullptr;
   detail::hold(t, 0.3, 0.0);
   detail::evaluateRoll(t);
   detail::close(t);

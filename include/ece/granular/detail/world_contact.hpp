@@ -156,6 +156,10 @@ ECE_INLINE void World::grainGrain(int i, int j) {
   force_[static_cast<std::size_t>(j)] -= f;
   torque_[static_cast<std::size_t>(i)] += ti;
   torque_[static_cast<std::size_t>(j)] += aj * n.cross(f) - c;
+  if (record_) {
+    pair_force_[static_cast<std::size_t>(i)] += f;
+    pair_force_[static_cast<std::size_t>(j)] -= f;
+  }
 }
 
 ECE_INLINE void World::grainBody(int i, int bi) {
@@ -206,6 +210,7 @@ ECE_INLINE void World::grainBody(int i, int bi) {
   torque_[static_cast<std::size_t>(i)] += ti;
   b.force -= f;
   ++b.contacts;
+  if (record_) body_log_.push_back({i, bi, f});
 }
 
 }  // namespace ece::granular

@@ -33,6 +33,10 @@ ECE_INLINE void World::computeForces() {
     b.force.setZero();
     b.contacts = 0;
   }
+  if (record_) {
+    pair_force_.assign(n, Vec3::Zero());
+    body_log_.clear();
+  }
   if (neighborsStale()) buildNeighbors();
   for (const auto& [i, j] : nbr_) grainGrain(i, j);
   // A grain can touch a body only if its centre lies in the body's world box grown by its
