@@ -135,7 +135,10 @@ inline void runForceFieldCommand(const ForceFieldArgs& a, const granular::TrialC
             << " sims per case, " << a.threads << " threads\n";
   const granular::ForceFieldOutput out = granular::runForceFields(
       cases, a.sims, a.seed, a.threads, grid, a.every,
-      [&](int done, int total) {
+      [&, last = -1](int done, int total) mutable {
+        const int pct = 100 * done / total;  // a line per 5 %, not per simulation
+        if (pct / 5 == last / 5 && done != total) return;
+        last = pct;
         std::cerr << "\rece pile --force-field " << a.which << ": " << done << "/" << total
                   << " simulations" << std::flush;
       },

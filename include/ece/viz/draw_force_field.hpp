@@ -6,13 +6,17 @@
 //   std::ofstream("fields.svg") << ece::viz::forceFieldDocument(out);
 //
 // Orientation: the approach direction points up the page, the hand's left (+y) to the left; the
-// hand sits at the bottom with its tip at the frame origin. Arrow length is linear in the mean
-// ball-ball force, 0.9 cell for the reference force (the 90th percentile over every drawn cell
-// of every panel, so the panels compare), clipped at `clip` times that (clipped arrows have a
-// hollow head). Walls are drawn where they were at the end of the push (mean over the sims).
+// hand sits at the bottom with its tip at the frame origin. Arrow length grows with the square
+// root of the mean ball-ball force (the forces at the hand are tens of times those in the pile;
+// linear arrows left the pile as dots): 0.9 cell for the reference force (the 90th percentile
+// over every drawn cell of every panel, so the panels compare), clipped at `clip` times that
+// length (clipped arrows have a hollow head). Static walls move through the hand frame during the
+// push: they are drawn filled where they were at its end and dashed where they were at its start
+// (mean over the sims).
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,43 +77,53 @@ inline void forceArrow(Canvas& c, const Vec3& from, const Vec2& u, double len, d
   c.polygon(head, clipped ? style("white", colour, 1.0) : style(colour, colour, 0.5));
 }
 
-/// World rectangles of the layout's walls (pile.hpp), as [x0, x1] x [y0, y1].
-inline std::vector<std::array<double, 4>> wallRects(granular::Layout l) {
+/// Outline of the layout's walls (pile.hpp) in the world's xy plane, one polygon per solid.
+inline std::vector<std::vector<Vec2>> wallOutlines(granular::Layout l) {
+  const double T = 0.1, B = 1.5;  // wall thickness as in pile.hpp; long enough to leave the panel
   switch (l) {
     case granular::Layout::Wall:
-      return {{-0.1, 0, -1.5, 1.5}};
-    case granular::Layout::Corner90:
-      return {{-0.1, 0, -0.1, 1.5}, {-0.1, 1.5, -0.1, 0}};
+      return {{{-T, -B}, {0, -B}, {0, B}, {-T, B}}};
+    case granular::Layout::Corner90:  // x < 0 and y < 0 walls: one L, no double-drawn corner
+      return {{{-T, B}, {0, B}, {0, 0}, {B, 0}, {B, -T}, {-T, -T}}};
     case granular::Layout::Corner270:
-      return {{-1.5, 0, -1.5, 0}};
+      return {{{-B, -B}, {0, -B}, {0, 0}, {-B, 0}}};
     case granular::Layout::Free:
       break;
   }
   return {};
 }
 
-/// Walls where the mean final hand pose of the case saw them, clipped to the panel.
+/// Walls in the hand frame, which they cross during the push: filled where they were at its end,
+/// dashed outline where they were at its start (mean hand poses over the sims), clipped to the
+/// panel.
 inline void drawHandFrameWalls(Canvas& c, const granular::ForceCaseResult& r, int panel,
                                const Vec2& lo_px, const Vec2& hi_px) {
   if (r.trials.empty()) return;
   Vec3 tip = Vec3::Zero();
-  for (const auto& t : r.trials) tip += t.hand_tip;
+  double slide = 0.0;
+  for (const auto& t : r.trials) {
+    tip += t.hand_tip;
+    slide += t.slide_distance;
+  }
   tip /= static_cast<double>(r.trials.size());
+  slide /= static_cast<double>(r.trials.size());
   const double yaw = r.trials.front().hand_yaw, cy = std::cos(yaw), sy = std::sin(yaw);
   const std::string id = "ffclip" + std::to_string(panel);
   c.raw("<defs><clipPath id=\"" + id + "\"><rect x=\"" + Canvas::num(lo_px.x()) + "\" y=\"" +
         Canvas::num(hi_px.y()) + "\" width=\"" + Canvas::num(hi_px.x() - lo_px.x()) +
         "\" height=\"" + Canvas::num(lo_px.y() - hi_px.y()) + "\"/></clipPath></defs>");
-  Style s = style("#8d6e63", "none", 1.0, 0.55);
-  s.extra = "clip-path=\"url(#" + id + ")\"";
-  for (const auto& w : wallRects(r.spec.config.layout)) {
-    Vec3 q[4];
-    const double xs[4] = {w[0], w[1], w[1], w[0]}, ys[4] = {w[2], w[2], w[3], w[3]};
-    for (int k = 0; k < 4; ++k) {
-      const double dx = xs[k] - tip.x(), dy = ys[k] - tip.y();
-      q[k] = handPoint(cy * dx + sy * dy, -sy * dx + cy * dy);
+  Style end = style("#8d6e63", "none", 1.0, 0.45), start = style("none", "#6d4c41", 1.2);
+  end.extra = "clip-path=\"url(#" + id + ")\"";
+  start.extra = end.extra + " stroke-dasharray=\"5 3\"";
+  for (const auto& w : wallOutlines(r.spec.config.layout)) {
+    for (const double back : {0.0, slide}) {  // the start of the push: `slide` further back
+      std::vector<Vec3> q;
+      for (const Vec2& p : w) {
+        const double dx = p.x() - tip.x(), dy = p.y() - tip.y();
+        q.push_back(handPoint(cy * dx + sy * dy + back, -sy * dx + cy * dy));
+      }
+      c.polygon(q, back == 0.0 ? end : start);
     }
-    c.polygon(q, s);
   }
 }
 
@@ -147,12 +161,12 @@ inline Canvas forceFieldPanel(const granular::ForceCaseResult& r, double f_ref,
     const Vec2 F = f.mean(k, granular::ForceSource::Grains);
     const double n = F.norm();
     if (n == 0.0) continue;
-    const double scale = n / f_ref;
+    const double scale = std::sqrt(n / f_ref);
     const Vec2 p = g.centre(k);
     const granular::ArrowClass a = granular::classifyArrow(f, k, d.rule);
     detail::forceArrow(c, detail::handPoint(p.x(), p.y()), F / n,
                        0.9 * g.cell * std::min(scale, d.clip), g.cell, arrowColour(a),
-                       scale > d.clip);
+                       scale > d.clip);  // clipped: more than clip^2 times the reference
   }
   return c;
 }
@@ -165,12 +179,14 @@ inline Canvas forceFieldLegend(double f_ref, double cell, const ForceFieldDrawin
   v.title = "legend";
   Canvas c(std::move(v), Vec2(0, 0), Vec2(0.6, 0.42), d.width_px);
   detail::forceArrow(c, Vec3(0.02, 0.40, 0), Vec2(1, 0), 0.9 * cell, cell, "#212121", false);
-  c.text(Vec3(0.06, 0.395, 0), Canvas::num(f_ref) + " N (reference, 0.9 cell)", 10);
+  c.text(Vec3(0.06, 0.395, 0), Canvas::num(f_ref) + " N (reference, 90th percentile)", 10);
+  detail::forceArrow(c, Vec3(0.02, 0.37, 0), Vec2(1, 0), 0.45 * cell, cell, "#212121", false);
+  c.text(Vec3(0.06, 0.365, 0), Canvas::num(f_ref / 4) + " N (length grows as the square root)", 10);
   const char* what[] = {"stabilising: in front of the hand, against the push",
                         "radial: away from the ball at the tip", "wall: at a wall, pressed into it",
                         "other"};
   for (int k = 0; k < 4; ++k) {
-    const double y = 0.35 - 0.035 * k;
+    const double y = 0.33 - 0.035 * k;
     c.circle(Vec3(0.03, y, 0), 0.008, style(arrowColour(static_cast<granular::ArrowClass>(k))));
     c.text(Vec3(0.05, y - 0.005, 0), what[k], 10);
   }
@@ -179,10 +195,10 @@ inline Canvas forceFieldLegend(double f_ref, double cell, const ForceFieldDrawin
       "mean ball-ball contact force per " + Canvas::num(cell * 100) + " cm cell, hand frame",
       "cells reached in >= " + Canvas::num(100 * d.min_sim_share) +
           " % of the sims (>= " + std::to_string(d.min_sims) + ")",
-      "hollow head: clipped at " + Canvas::num(d.clip) + " x the reference",
-      "walls (brown): where they were at the end of the push (mean)",
+      "hollow head: clipped (F > " + Canvas::num(d.clip * d.clip) + " x the reference)",
+      "walls: filled at the end of the push, dashed at its start",
       "approach up the page; hand (grey) at the origin"};
-  for (int k = 0; k < 6; ++k) c.text(Vec3(0.02, 0.19 - 0.032 * k, 0), lines[k], 10);
+  for (int k = 0; k < 6; ++k) c.text(Vec3(0.02, 0.18 - 0.031 * k, 0), lines[k], 10);
   return c;
 }
 

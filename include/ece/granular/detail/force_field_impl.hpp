@@ -116,8 +116,8 @@ ECE_INLINE std::vector<ForceCase> forceFieldCases(const TrialConfig& base) {
   };
   return {make("free_small", "small free pile (18)", 18, Layout::Free, 0),
           make("free_large", "large free pile (30)", 30, Layout::Free, 1),
-          make("wall", "small pile beside a wall (18)", 18, Layout::Wall, 2),
-          make("corner", "small pile in a 90 deg corner (18)", 18, Layout::Corner90, 3)};
+          make("wall", "small pile at a wall (18)", 18, Layout::Wall, 2),
+          make("corner", "small pile in a corner (18)", 18, Layout::Corner90, 3)};
 }
 
 namespace detail {
