@@ -110,6 +110,7 @@ class ForceRecorder {
   std::vector<char> touched_;  // cells reached in this simulation
   std::vector<int> source_;    // per body: ForceSource, -1 to skip (frame, disabled)
   std::vector<char> at_wall_;  // per grain, this sample
+  std::vector<int> cell_of_;   // per grain, this sample: its cell or -1
 };
 
 /// Arrow classes of the figure: stabilisation in front of the hand (red), radial spread (blue),
@@ -123,10 +124,12 @@ inline const char* toString(ArrowClass a) {
 
 /// The classification rule (docs/granular.md, "Force patterns"), fixed before the runs.
 struct ArrowRule {
-  double cone_deg = 45.0;        ///< half-angle of every direction test
-  double front = 0.108;          ///< stabilising region: 0 <= ... x <= front (two ball diameters)
-  double back = -0.068;          ///< ... from the finger plate's footprint (knuckles)
-  double half_width = 0.045;     ///< ... |y| <= half the hand's width
+  double cone_deg = 45.0;  ///< half-angle of every direction test
+  // Stabilising region: back <= x <= front and |y| <= half_width, i.e. from the knuckles over
+  // the finger plate to two ball diameters ahead of the tip, as wide as the hand.
+  double front = 0.108;
+  double back = -0.068;
+  double half_width = 0.045;
   Vec2 origin = Vec2(0.027, 0);  ///< radial spread is measured from here (a ball at the tip)
   double wall_share = 0.5;       ///< wall: the ball touched a wall in at least this share
 };

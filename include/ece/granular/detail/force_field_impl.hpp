@@ -53,7 +53,8 @@ ECE_INLINE void ForceRecorder::operator()(const SlideSample& s) {
     return Vec2(c * v.x() + sn * v.y(), -sn * v.x() + c * v.y());
   };
   const std::vector<Grain>& gs = w.grains();
-  std::vector<int> cell_of(gs.size(), -1);
+  std::vector<int>& cell_of = cell_of_;  // kept between samples: no allocation per step
+  cell_of.assign(gs.size(), -1);
   for (std::size_t i = 0; i < gs.size(); ++i) {
     const Vec2 p = toHand(gs[i].x - s.tip);
     cell_of[i] = field_.grid.index(p.x(), p.y());
