@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -95,7 +96,7 @@ struct ForceField {
 /// forces to `field`. Call finishSimulation() after the trial.
 class ForceRecorder {
  public:
-  ForceRecorder(ForceField& field, int every = 1) : field_(field), every_(every) {}
+  ForceRecorder(ForceField& field, int every = 1) : field_(field), every_(std::max(1, every)) {}
   ECE_INLINE void operator()(const SlideSample& s);
   /// Counts the simulation in every cell it reached.
   ECE_INLINE void finishSimulation();
