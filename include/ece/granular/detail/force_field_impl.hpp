@@ -6,16 +6,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "ece/core/config.hpp"
+#include "ece/granular/detail/job_pool.hpp"
 #include "ece/granular/force_field.hpp"
 
 namespace ece::granular {
@@ -157,39 +156,22 @@ ECE_INLINE ForceFieldOutput runForceFields(const std::vector<ForceCase>& cases, 
   // added in simulation order whatever the thread count, and only a few fields are alive.
   std::vector<std::unique_ptr<ForceField>> pending(static_cast<std::size_t>(total));
   std::vector<TrialResult> results(static_cast<std::size_t>(total));
-  std::atomic<int> next{0};
   int done = 0, pooled = 0;
   std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      if (interrupt && interrupt->load(std::memory_order_relaxed)) return;
-      const int job = next++;
-      if (job >= total) return;
-      try {
-        auto field = std::make_unique<ForceField>(grid);
-        detail::forceFieldJob(cases[static_cast<std::size_t>(job / sims)], seed, job % sims, grid,
-                              every, *field, results[static_cast<std::size_t>(job)]);
-        std::lock_guard<std::mutex> lock(mu);
-        pending[static_cast<std::size_t>(job)] = std::move(field);
-        for (; pooled < total && pending[static_cast<std::size_t>(pooled)]; ++pooled) {
-          out.cases[static_cast<std::size_t>(pooled / sims)].field.add(
-              *pending[static_cast<std::size_t>(pooled)]);
-          pending[static_cast<std::size_t>(pooled)].reset();
-        }
-        ++done;
-        if (progress) progress(done, total);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = total;
-      }
+  detail::runJobsInOrder(total, threads, interrupt, [&](int job) {
+    auto field = std::make_unique<ForceField>(grid);
+    detail::forceFieldJob(cases[static_cast<std::size_t>(job / sims)], seed, job % sims, grid,
+                          every, *field, results[static_cast<std::size_t>(job)]);
+    std::lock_guard<std::mutex> lock(mu);
+    pending[static_cast<std::size_t>(job)] = std::move(field);
+    for (; pooled < total && pending[static_cast<std::size_t>(pooled)]; ++pooled) {
+      out.cases[static_cast<std::size_t>(pooled / sims)].field.add(
+          *pending[static_cast<std::size_t>(pooled)]);
+      pending[static_cast<std::size_t>(pooled)].reset();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::min(threads, total); ++k) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+    ++done;
+    if (progress) progress(done, total);
+  });
   // Jobs start in order and every started one finished, so `pooled` is that whole prefix.
   out.interrupted = pooled < total;
   for (int job = 0; job < pooled; ++job)

@@ -4,15 +4,14 @@
 
 #include <atomic>
 #include <chrono>
-#include <exception>
 #include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "ece/core/config.hpp"
+#include "ece/granular/detail/job_pool.hpp"
 #include "ece/granular/study.hpp"
 
 namespace ece::granular {
@@ -31,38 +30,21 @@ ECE_INLINE StudyOutput runStudy(const Study& s, int trials, std::uint64_t seed, 
   out.results.assign(static_cast<std::size_t>(nc),
                      std::vector<TrialResult>(static_cast<std::size_t>(trials)));
   const int total = nc * trials;
-  std::atomic<int> next{0};
   int done = 0;
   std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      if (interrupt && interrupt->load(std::memory_order_relaxed)) return;
-      const int job = next++;
-      if (job >= total) return;
-      const int c = job / trials, t = job % trials;
-      try {
-        TrialConfig cfg = s.conditions[static_cast<std::size_t>(c)].config;
-        cfg.keep_positions = (t == 0);
-        const int si = s.conditions[static_cast<std::size_t>(c)].seed_index;
-        auto r = runTrial(cfg, mixSeed(seed, static_cast<std::uint64_t>(si >= 0 ? si : c),
-                                       static_cast<std::uint64_t>(t)));
-        std::lock_guard<std::mutex> lock(mu);
-        out.results[static_cast<std::size_t>(c)][static_cast<std::size_t>(t)] = std::move(r);
-        ++done;
-        if (progress) progress(done, total);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = total;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 0; k < std::min(threads, total); ++k) pool.emplace_back(worker);
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
-  if (const int started = std::min(next.load(), total); started < total) {
+  const int started = detail::runJobsInOrder(total, threads, interrupt, [&](int job) {
+    const int c = job / trials, t = job % trials;
+    TrialConfig cfg = s.conditions[static_cast<std::size_t>(c)].config;
+    cfg.keep_positions = (t == 0);
+    const int si = s.conditions[static_cast<std::size_t>(c)].seed_index;
+    auto r = runTrial(cfg, mixSeed(seed, static_cast<std::uint64_t>(si >= 0 ? si : c),
+                                   static_cast<std::uint64_t>(t)));
+    std::lock_guard<std::mutex> lock(mu);
+    out.results[static_cast<std::size_t>(c)][static_cast<std::size_t>(t)] = std::move(r);
+    ++done;
+    if (progress) progress(done, total);
+  });
+  if (started < total) {
     // Jobs start in order and every started one finished: keep that prefix.
     out.interrupted = true;
     out.results.resize(static_cast<std::size_t>((started + trials - 1) / trials));
