@@ -67,6 +67,7 @@ struct Clump {
   Vec3 inertia = Vec3::Zero();  ///< principal moments
   int first = 0, count = 0;
   int material = 0;
+  double bound = 0.0;  ///< every member sphere lies within this distance of x (body culling)
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();  ///< last step, torque about x
 };
 
@@ -142,8 +143,17 @@ class World {
   double time() const { return time_; }
   long steps() const { return steps_; }
   const WorldOptions& options() const { return opt_; }
-  std::vector<Grain>& grains() { return grains_; }
-  const std::vector<Grain>& grains() const { return grains_; }
+  /// Clump members' velocities after a step are written on the first read (here or maxSpeed):
+  /// the next step sets them again before any contact needs them. So one World must not be read
+  /// from two threads at once.
+  std::vector<Grain>& grains() {
+    syncMemberVelocities();
+    return grains_;
+  }
+  const std::vector<Grain>& grains() const {
+    syncMemberVelocities();
+    return grains_;
+  }
   const std::vector<Clump>& clumps() const { return clumps_; }
   Clump& clump(int c) { return clumps_.at(static_cast<std::size_t>(c)); }
   /// Call after editing a clump's x, v, q or L by hand: moves its members and sets omega.
@@ -191,14 +201,18 @@ class World {
   bool neighborsStale() const;
   void clumpForces();
   void clumpKick(Clump& c, double h);
-  void clumpDrift(Clump& c);
+  void clumpDrift(int c);
+  void syncClumpVelocities(int c);
+  void syncMemberVelocities() const;
+  void cullBodies();
   void buildNeighbors();
 
   WorldOptions opt_;
   std::vector<Material> materials_;
   std::vector<PairParams> pairs_;
   std::vector<std::pair<int, int>> calibrated_;
-  std::vector<Grain> grains_;
+  mutable std::vector<Grain> grains_;  // mutable: members' velocities are set lazily (grains())
+  mutable bool members_stale_ = false;
   std::vector<Body> bodies_;
   std::vector<Clump> clumps_;
   std::vector<Vec3> offset_;  // member centre in its clump's principal frame, per grain
@@ -210,7 +224,21 @@ class World {
   std::vector<Vec3> x_ref_;
   double skin_ = 0.0;
   long rebuilds_ = 0;
-  std::vector<geometry::Aabb> body_box_;  // world bounding boxes of the bodies, this step
+  // This step's enabled bodies with their world boxes (culling, world_step.hpp), and per clump
+  // the ones its bounding sphere can reach, as [clump_near_start_[c], clump_near_start_[c + 1]).
+  struct CullBody {
+    int body = 0;
+    bool half_space = false;
+    geometry::Aabb box;
+  };
+  std::vector<CullBody> cull_;
+  std::vector<int> clump_near_, clump_near_start_;
+  std::vector<double> body_reach_;  // radius of each box about its centre (grainBody)
+  // The members' arms R * offset and each clump's R from the last full syncClump, reused by the
+  // velocity-only sync after the second kick when q is unchanged (world_clump.hpp).
+  std::vector<Vec3> arm_;
+  std::vector<Mat3> clump_rot_;
+  std::vector<Eigen::Vector4d> unit_q_;  // a q per clump that normalising leaves bit for bit
   bool finalized_ = false;
   bool forces_valid_ = false;
   double dt_ = 0.0, time_ = 0.0;

@@ -175,7 +175,7 @@ ECE_INLINE void World::grainBody(int i, int bi) {
     pc = s.x - dist * b.normal;
   } else {
     const Vec3 rel = s.x - b.center;
-    const double reach = s.radius + b.half_extents.norm();
+    const double reach = s.radius + body_reach_[static_cast<std::size_t>(bi)];  // cullBodies()
     if (rel.squaredNorm() >= reach * reach) return;
     const Vec3 pl = b.rotation.transpose() * rel;
     Vec3 q = pl.cwiseMax(-b.half_extents).cwiseMin(b.half_extents);

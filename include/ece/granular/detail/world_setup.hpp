@@ -43,6 +43,7 @@ ECE_INLINE int World::addGrain(const Vec3& x, double radius, int material, const
   force_.push_back(Vec3::Zero());
   torque_.push_back(Vec3::Zero());
   offset_.push_back(Vec3::Zero());
+  arm_.push_back(Vec3::Zero());
   sphere_cell_.push_back(0);
   cell_items_.push_back(0);
   if (finalized_ && prev_.capacity() < 16 * grains_.size()) growTables(64 * grains_.size());
