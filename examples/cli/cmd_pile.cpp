@@ -94,7 +94,8 @@ void run(const PileArgs& a) {
     return;
   }
   if (a.hypothesis.empty())
-    throw std::invalid_argument("give --hypothesis h1|h2|h3 or a pile FILE (data/piles/)");
+    throw std::invalid_argument(
+        "give --hypothesis h1|h2|h2_cylinders|h3 or a pile FILE (data/piles/)");
   TrialConfig base = a.base;
   base.rule = a.rule == "physical" ? CombineRule::Physical : CombineRule::PyBullet;
   base.kappa = a.kappa;
@@ -140,8 +141,9 @@ const ece::cli::Register reg{
           app.add_subcommand("pile", "Pile-grasping study of paper §7 (granular DEM): H1, H2, H3");
       sub->add_option("file", a->file,
                       "pile file (JSON: study, ball, strategy, shovel; data/piles/h1.json)");
-      sub->add_option("--hypothesis", a->hypothesis, "h1, h2 or h3 (required without a file)")
-          ->check(CLI::IsMember({"h1", "h2", "h3"}));
+      sub->add_option("--hypothesis", a->hypothesis,
+                      "h1, h2, h2_cylinders or h3 (required without a file)")
+          ->check(CLI::IsMember({"h1", "h2", "h2_cylinders", "h3"}));
       sub->add_option("--order", a->order,
                       "bin-picking order file (data/orders/*.json): R = attempts per order");
       sub->add_option("--orders", a->orders, "orders to simulate with --order")

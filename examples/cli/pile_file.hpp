@@ -134,8 +134,8 @@ inline PileSettings loadPileFile(const std::string& path, const io::ReadLimits& 
             "strategy", "shovel", "note"});
   PileSettings s;
   const auto h = doc.find("hypothesis");
-  if (h == doc.end()) f.fail("/hypothesis", "missing (h1, h2 or h3)");
-  s.hypothesis = f.choice(*h, "/hypothesis", {"h1", "h2", "h3"});
+  if (h == doc.end()) f.fail("/hypothesis", "missing (h1, h2, h2_cylinders or h3)");
+  s.hypothesis = f.choice(*h, "/hypothesis", {"h1", "h2", "h2_cylinders", "h3"});
   if (doc.contains("note") && !doc["note"].is_string())
     f.fail("/note", "expected a string, got " + doc["note"].dump());
   if (doc.contains("trials"))

@@ -157,11 +157,11 @@ ece_cli_expect(pile_negative_speed 2 "pile_negative_speed.json: /strategy/speed:
 ece_cli_expect(pile_absurd_radius 2 "pile_absurd_radius.json: /ball/radius: expected a number in \\[0.005, 0.1\\], got 1e\\+300" pile ${B}/pile_absurd_radius.json)
 ece_cli_expect(pile_infinite 2 "pile_infinite.json: malformed JSON: number overflow" pile ${B}/pile_infinite.json)
 ece_cli_expect(pile_nan 2 "pile_nan.json: malformed JSON" pile ${B}/pile_nan.json)
-ece_cli_expect(pile_bad_hypothesis 2 "pile_bad_hypothesis.json: /hypothesis: expected one of h1, h2, h3, got \"h4\"" pile ${B}/pile_bad_hypothesis.json)
+ece_cli_expect(pile_bad_hypothesis 2 "pile_bad_hypothesis.json: /hypothesis: expected one of h1, h2, h2_cylinders, h3, got \"h4\"" pile ${B}/pile_bad_hypothesis.json)
 ece_cli_expect(pile_bad_balls 2 "pile_bad_balls.json: /balls/1: expected an integer in \\[1, 400\\], got 0" pile ${B}/pile_bad_balls.json)
 ece_cli_expect(pile_string_trials 2 "pile_string_trials.json: /trials: expected an integer in \\[1, 100000\\], got \"50\"" pile ${B}/pile_string_trials.json)
 ece_cli_expect(pile_missing_file 2 "/nonexistent_pile.json: cannot open" pile /nonexistent_pile.json)
-ece_cli_expect(pile_no_hypothesis 2 "give --hypothesis h1\\|h2\\|h3 or a pile FILE" pile --trials 1)
+ece_cli_expect(pile_no_hypothesis 2 "give --hypothesis h1\\|h2\\|h2_cylinders\\|h3 or a pile FILE" pile --trials 1)
 add_test(NAME cli:pile_file_same_as_flags
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pile_file_same.sh $<TARGET_FILE:ece_cli>
                  ${ECE_DATA_DIR}/piles ${CMAKE_CURRENT_BINARY_DIR}/pile_file_same)

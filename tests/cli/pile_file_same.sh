@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 # wall_seconds is the only field that may differ between two runs
 run() { "$ece" pile "$@" --json 2>/dev/null | grep -v wall_seconds; }
 
-for h in h1 h2 h3; do
+for h in h1 h2 h2_cylinders h3; do
   run "$piles/$h.json" --trials 1 --only 0 > file_$h.json || fail "$h: file run"
   run --hypothesis "$h" --trials 1 --only 0 > flags_$h.json || fail "$h: flag run"
   cmp -s file_$h.json flags_$h.json || fail "$h: file and flags differ"

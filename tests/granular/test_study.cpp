@@ -85,3 +85,29 @@ TEST_CASE("a wall makes the shovel roll a lone ball onto the fingers", "[granula
   CHECK(free_rs == 0);
   CHECK(wall_rs == 3);
 }
+
+TEST_CASE("H2 with cylinders: clumps in the pile, counted per item", "[granular][clump]") {
+  Study s = makeStudy("h2_cylinders");
+  REQUIRE(s.conditions.size() == 2);
+  CHECK(s.conditions[0].config.object == "cylinder");
+  CHECK(s.conditions[1].config.object_centred);
+  TrialConfig c = s.conditions[0].config;
+  c.balls = 4;  // a small pile: the counting, not the rate
+  c.keep_positions = true;
+  const TrialResult a = runTrial(c, 3), b = runTrial(c, 3);
+  CHECK(a.before.size() == 4);  // one centre per cylinder, not per member sphere
+  CHECK(a.after.size() == 4);
+  CHECK(a.grasped <= 4);
+  CHECK(a.on_hand <= 4);
+  CHECK(a.peak_force == b.peak_force);           // deterministic with clumps too
+  CHECK(a.dt == Approx(5.78e-5).epsilon(0.01));  // the cylinder's members set the time step
+  // the settled pile rests on the table: every centre at most one bounding radius up
+  for (const Vec3& x : a.before) CHECK(x.z() < 0.0321 + 0.03);
+  StudyOutput out;
+  out.results = {{a}, {b}};
+  out.trials = 1;
+  const auto doc = studyReport(s, out);
+  CHECK(doc["conditions"][0]["object"] == "cylinder");
+  CHECK(doc["conditions"][0]["item_mass_kg"] == Approx(0.045));
+  CHECK(doc["fisher"][0]["object"] == "cylinder");
+}

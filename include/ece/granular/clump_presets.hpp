@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ece/granular/clump.hpp"
+#include "ece/granular/material.hpp"
 
 namespace ece::granular {
 
@@ -219,6 +220,19 @@ inline ObjectPreset objectPreset(const std::string& name) {
   if (name == "tennis_ball") return tennisBallPreset();
   throw std::invalid_argument("unknown object preset '" + name +
                               "' (cylinder, apple, lime, tennis_ball)");
+}
+
+/// Material of an object kind (orders, the H2 cylinders): the study's 60 g ball parameters for
+/// every kind (COR 0.72, friction 0.5, Bullet rolling/spinning 0.001); a clump's own mass decides
+/// its inertia, a single ball's density is set from the preset's mass.
+inline Material orderMaterial(const ObjectPreset& o) {
+  Material m = tennisBall(0.06);
+  m.name = o.name;
+  if (o.shape.radii.size() == 1) {
+    const double r = o.shape.radii[0];
+    m.density = o.mass / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+  }
+  return m;
 }
 
 }  // namespace ece::granular

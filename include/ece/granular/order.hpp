@@ -78,18 +78,6 @@ struct OrderResult {
   std::vector<AttemptPicture> pictures;  ///< one per attempt when asked for, else empty
 };
 
-/// Material of an order's objects: the study's 60 g ball parameters for every kind (COR 0.72,
-/// friction 0.5, Bullet rolling/spinning 0.001); the clump's own mass decides its inertia.
-inline Material orderMaterial(const ObjectPreset& o) {
-  Material m = tennisBall(0.06);
-  m.name = o.name;
-  if (o.shape.radii.size() == 1) {
-    const double r = o.shape.radii[0];
-    m.density = o.mass / (4.0 / 3.0 * std::numbers::pi * r * r * r);
-  }
-  return m;
-}
-
 /// One order: attempts until `order` items are placed or max_attempts. `pictures`: also keep
 /// every attempt's AttemptPicture (only copies state: same R, same bytes).
 ECE_INLINE OrderResult runOrder(const OrderConfig& c, std::uint64_t seed, bool pictures = false);

@@ -86,6 +86,18 @@ inline Study makeStudy(const std::string& name, const TrialConfig& base = {},
         c.config.object_centred = obj;
         s.conditions.push_back(c);
       }
+  } else if (name == "h2_cylinders") {
+    // the paper's third H2 object: 14 cylinders (45 g, r 20 mm, h 50 mm) beside a wall
+    s.metric = Metric::GraspSingle;
+    for (bool obj : {false, true}) {
+      Condition c{std::string("cylinders") + (obj ? " object-centred" : " pile-centred"),
+                  obj ? 1.0 : 0.0, base};
+      c.config.balls = 14;
+      c.config.object = "cylinder";
+      c.config.layout = Layout::Wall;
+      c.config.object_centred = obj;
+      s.conditions.push_back(c);
+    }
   } else if (name == "h3") {
     s.metric = Metric::GraspAny;
     const Layout ls[] = {Layout::Free, Layout::Corner270, Layout::Wall, Layout::Corner90};
@@ -98,7 +110,8 @@ inline Study makeStudy(const std::string& name, const TrialConfig& base = {},
       s.conditions.push_back(c);
     }
   } else {
-    throw std::invalid_argument("granular study: hypothesis '" + name + "' is not h1, h2 or h3");
+    throw std::invalid_argument("granular study: hypothesis '" + name +
+                                "' is not h1, h2, h2_cylinders or h3");
   }
   for (std::size_t k = 0; k < s.conditions.size(); ++k)
     s.conditions[k].seed_index = static_cast<int>(k);

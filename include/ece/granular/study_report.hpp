@@ -103,6 +103,24 @@ inline nlohmann::ordered_json conditionJson(const Condition& cond,
     ss += r.sphere_steps;
   }
   const auto ci = stats::wilsonInterval(k, trials);
+  if (!cond.config.object.empty()) {  // clumps: the preset decides mass and shape
+    const ObjectPreset o = objectPreset(cond.config.object);
+    return {{"balls", cond.config.balls},
+            {"dt_s", results[0].dt},
+            {"item_mass_kg", o.mass},
+            {"label", cond.label},
+            {"layout", toString(cond.config.layout)},
+            {"n", trials},
+            {"object", cond.config.object},
+            {"object_centred", cond.config.object_centred},
+            {"per_trial", tr},
+            {"rate", static_cast<double>(k) / trials},
+            {"sim_seconds_total", sim},
+            {"sphere_steps_total", ss},
+            {"successes", k},
+            {"wilson95", {ci.low, ci.high}},
+            {"x", cond.x}};
+  }
   return {{"ball_mass_kg", cond.config.ball_mass},
           {"balls", cond.config.balls},
           {"dt_s", results[0].dt},
@@ -121,14 +139,17 @@ inline nlohmann::ordered_json conditionJson(const Condition& cond,
 
 /// H2: one-sided Fisher tests pile- against object-centred for the light and the heavy balls
 /// (conditions ordered light pile, light object, heavy pile, heavy object by makeStudy).
-inline nlohmann::ordered_json fisherJson(const StudyTally& t) {
+/// One-sided Fisher tests of each (pile-centred, object-centred) pair of conditions, labelled
+/// by `key`: `labels[m]` (H2: the ball mass; H2 with cylinders: the object).
+inline nlohmann::ordered_json fisherJson(const StudyTally& t, const char* key,
+                                         const std::vector<const char*>& labels) {
   nlohmann::ordered_json f = nlohmann::ordered_json::array();
-  for (int m = 0; m < 2; ++m) {
+  for (int m = 0; m < static_cast<int>(labels.size()); ++m) {
     const int kp = t.successes[static_cast<std::size_t>(2 * m)],
               ko = t.successes[static_cast<std::size_t>(2 * m + 1)],
               np = t.n[static_cast<std::size_t>(2 * m)],
               no = t.n[static_cast<std::size_t>(2 * m + 1)];
-    f.push_back({{"mass", m == 0 ? "light" : "heavy"},
+    f.push_back({{key, labels[static_cast<std::size_t>(m)]},
                  {"p_object_better", stats::fisherExactGreater(ko, no - ko, kp, np - kp)},
                  {"p_pile_better", stats::fisherExactGreater(kp, np - kp, ko, no - ko)}});
   }
@@ -149,7 +170,10 @@ inline nlohmann::ordered_json studyReport(const Study& s, const StudyOutput& out
     j["conditions"].push_back(
         detail::conditionJson(s.conditions[c], out.results[c], t.successes[c], t.n[c]));
   j["dt_scale"] = s.base.dt_scale;
-  if (several && s.name == "h2" && kept == 4) j["fisher"] = detail::fisherJson(t);
+  if (several && s.name == "h2" && kept == 4)
+    j["fisher"] = detail::fisherJson(t, "mass", {"light", "heavy"});
+  if (several && s.name == "h2_cylinders" && kept == 2)
+    j["fisher"] = detail::fisherJson(t, "object", {"cylinder"});
   j["hypothesis"] = s.name;
   if (out.interrupted) j["interrupted"] = true;  // conditions and trials: those that finished
   j["kappa"] = s.base.kappa;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "ece/core/config.hpp"
+#include "ece/granular/clump_presets.hpp"
 #include "ece/granular/pile.hpp"
 #include "ece/granular/shovel.hpp"
 #include "ece/granular/world.hpp"
@@ -34,6 +35,10 @@ struct TrialConfig {
   Layout layout = Layout::Free;
   bool diagonal_approach = false;
   bool object_centred = false;
+  /// Empty: `balls` tennis balls (radius, ball_mass, kappa). Else a preset of clump_presets.hpp
+  /// ("cylinder", "apple", "lime") dropped as `balls` rigid clumps in random orientations, with
+  /// orderMaterial's parameters; "ball" then means one item wherever a count is reported.
+  std::string object;
   CombineRule rule = CombineRule::PyBullet;
   double dt = 0.0;             ///< 0: automatic (autoTimeStep)
   double dt_scale = 1.0;       ///< multiplies the automatic dt (convergence checks)

@@ -30,11 +30,19 @@ inline WorldOptions trialWorldOptions(const TrialConfig& c) {
   if (c.rule == CombineRule::PyBullet) wo.linear_damping = wo.angular_damping = c.body_damping;
   if (wo.dt <= 0 && c.dt_scale != 1.0) {
     World probe(wo);
-    const int pb = probe.addMaterial(tennisBall(c.ball_mass, c.radius, c.kappa));
     const int ps = probe.addMaterial(rigidSurface("surface"));
     probe.addHalfSpace(Vec3::Zero(), Vec3::UnitZ(), ps);
-    probe.addGrain(Vec3(0, 0, 1), c.radius, pb);
-    probe.addGrain(Vec3(0, 0, 2), c.radius, pb);
+    if (c.object.empty()) {
+      const int pb = probe.addMaterial(tennisBall(c.ball_mass, c.radius, c.kappa));
+      probe.addGrain(Vec3(0, 0, 1), c.radius, pb);
+      probe.addGrain(Vec3(0, 0, 2), c.radius, pb);
+    } else {  // the clump's member sizes and mass set the pairs
+      const ObjectPreset o = objectPreset(c.object);
+      const ClumpModel m = makeClump(o.shape, o.mass, o.name);
+      const int pb = probe.addMaterial(orderMaterial(o));
+      probe.addClump(m, pb, Vec3(0, 0, 1));
+      probe.addClump(m, pb, Vec3(0, 0, 2));
+    }
     probe.finalize();
     wo.dt = probe.dt() * c.dt_scale;
   }
@@ -48,10 +56,38 @@ inline Material physicalReading(Material m, const TrialConfig& c) {
   return m;
 }
 
-inline PileSpec trialPileSpec(const TrialConfig& c) {
+/// The trial's items: balls (no model) or clumps of c.object's preset.
+inline ClumpModel itemModel(const TrialConfig& c) {
+  if (c.object.empty()) return {};
+  const ObjectPreset o = objectPreset(c.object);
+  return makeClump(o.shape, o.mass, o.name);
+}
+
+/// Radius of the ball around an item's centre that holds it (drop spacing; the bottom layer).
+inline double itemBound(const TrialConfig& c, const ClumpModel& m) {
+  double r = c.radius;
+  if (!c.object.empty()) {
+    r = 0;
+    for (std::size_t k = 0; k < m.offsets.size(); ++k)
+      r = std::max(r, m.offsets[k].norm() + m.radii[k]);
+  }
+  return r;
+}
+
+inline Material itemMaterial(const TrialConfig& c) {
+  if (c.object.empty()) return physicalReading(tennisBall(c.ball_mass, c.radius, c.kappa), c);
+  Material m = orderMaterial(objectPreset(c.object));
+  // the physical rule reads Bullet's 0.001 m lever as mu_r = 0.001 / r, r the item's size
+  const ClumpModel model = itemModel(c);
+  if (c.rule == CombineRule::Physical)
+    m.rolling_friction = m.spinning_friction = 0.001 / itemBound(c, model);
+  return m;
+}
+
+inline PileSpec trialPileSpec(const TrialConfig& c, const ClumpModel& m) {
   PileSpec spec;
   spec.balls = c.balls;
-  spec.radius = c.radius;
+  spec.radius = itemBound(c, m);
   spec.layout = c.layout;
   spec.diagonal_approach = c.diagonal_approach;
   return spec;
@@ -62,6 +98,7 @@ struct TrialRun {
   const TrialConfig& c;
   TrialResult& res;
   World w;
+  ClumpModel model;  ///< the items' clump, or empty for balls
   int ball, surf;
   PileSpec spec;
   PileScene scene;
@@ -78,14 +115,33 @@ struct TrialRun {
       : c(config),
         res(result),
         w(trialWorldOptions(config)),
-        ball(w.addMaterial(physicalReading(tennisBall(c.ball_mass, c.radius, c.kappa), c))),
+        model(itemModel(config)),
+        ball(w.addMaterial(itemMaterial(config))),
         surf(w.addMaterial(physicalReading(rigidSurface("surface"), c))),
-        spec(trialPileSpec(c)),
+        spec(trialPileSpec(c, model)),
         scene(buildScene(w, spec, surf)),
         hand(w, surf, c.shovel) {}
 
   void enableHand(bool on) {
     for (int b : {hand.fingers(), hand.palm(), hand.back()}) w.setEnabled(b, on);
+  }
+  bool clumps() const { return !c.object.empty(); }
+  int items() const {
+    return clumps() ? static_cast<int>(w.clumps().size()) : static_cast<int>(w.grains().size());
+  }
+  const Vec3& centre(int i) const {
+    return clumps() ? w.clumps()[static_cast<std::size_t>(i)].x
+                    : w.grains()[static_cast<std::size_t>(i)].x;
+  }
+  /// Item i's lowest point is more than h above the table (for a ball: its centre above r + h).
+  bool above(int i, double h) const {
+    const auto& gs = w.grains();
+    if (!clumps()) return gs[static_cast<std::size_t>(i)].x.z() > c.radius + h;
+    const Clump& k = w.clumps()[static_cast<std::size_t>(i)];
+    for (int m = k.first; m < k.first + k.count; ++m)
+      if (gs[static_cast<std::size_t>(m)].x.z() - gs[static_cast<std::size_t>(m)].radius <= h)
+        return false;
+    return true;
   }
 };
 
@@ -94,8 +150,16 @@ struct TrialRun {
 inline void buildTrialPile(TrialRun& t, std::uint64_t seed) {
   t.enableHand(false);
   std::mt19937_64 rng(seed);
-  for (const Vec3& x : dropPositions(t.spec, t.scene.side, rng))
-    t.w.addGrain(x, t.c.radius, t.ball);
+  const std::vector<Vec3> xs = dropPositions(t.spec, t.scene.side, rng);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (const Vec3& x : xs) {
+    if (!t.clumps()) {
+      t.w.addGrain(x, t.c.radius, t.ball);
+      continue;
+    }
+    const Eigen::Vector4d g(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    t.w.addClump(t.model, t.ball, x, Eigen::Quaterniond(g[0], g[1], g[2], g[3]).normalized());
+  }
   t.w.finalize();
   t.res.dt = t.w.dt();
   t.res.frame_side = t.scene.side;
@@ -103,7 +167,7 @@ inline void buildTrialPile(TrialRun& t, std::uint64_t seed) {
   for (int f : t.scene.frame) t.w.setEnabled(f, false);
   t.res.settle_2 = settle(t.w, t.spec);
   if (t.c.keep_positions)
-    for (const Grain& s : t.w.grains()) t.res.before.push_back(s.x);
+    for (int i = 0; i < t.items(); ++i) t.res.before.push_back(t.centre(i));
 }
 
 // Approach line through the frame centre (pile-centred) or through a perimeter ball at the
@@ -118,9 +182,12 @@ inline void aimHand(TrialRun& t) {
   double offset = 0.0;
   if (c.object_centred) {
     double best = std::numeric_limits<double>::infinity();
-    for (const Grain& s : t.w.grains()) {
-      const Vec3 q = s.x - scene.center;
-      if (s.x.z() > 1.5 * c.radius || std::abs(q.dot(t.l)) > scene.side / 4) continue;
+    for (int i = 0; i < t.items(); ++i) {
+      const Vec3 q = t.centre(i) - scene.center;
+      // bottom layer: a ball's centre below 1.5 r; a clump's lowest point below half its bound
+      const bool top =
+          t.clumps() ? t.above(i, 0.5 * t.spec.radius) : t.centre(i).z() > 1.5 * c.radius;
+      if (top || std::abs(q.dot(t.l)) > scene.side / 4) continue;
       if (q.dot(t.d) < best) {
         best = q.dot(t.d);
         offset = q.dot(t.l) - c.shovel.width / 4;
@@ -214,11 +281,11 @@ inline void hold(TrialRun& t, double T, double phi) {
 
 // §7 roll success: some ball's centre of mass lies above the hand and off the table.
 inline void evaluateRoll(TrialRun& t) {
-  for (const Grain& s : t.w.grains())
-    if (t.hand.aboveHand(s.x) && s.x.z() > t.c.radius + 0.002) ++t.res.on_hand;
+  for (int i = 0; i < t.items(); ++i)
+    if (t.hand.aboveHand(t.centre(i)) && t.above(i, 0.002)) ++t.res.on_hand;
   t.res.roll_success = t.res.on_hand > 0;
   if (t.c.keep_positions)
-    for (const Grain& s : t.w.grains()) t.res.after.push_back(s.x);
+    for (int i = 0; i < t.items(); ++i) t.res.after.push_back(t.centre(i));
   t.res.hand_tip = t.tip;
   t.res.hand_yaw = t.yaw;
   t.res.hand_width = t.c.shovel.width;
@@ -254,8 +321,8 @@ inline void lift(TrialRun& t) {
 
 // §7 grasp success: every ball still 5 cm above the table is held.
 inline void evaluateGrasp(TrialRun& t) {
-  for (const Grain& s : t.w.grains())
-    if (s.x.z() > t.c.radius + 0.05) ++t.res.grasped;
+  for (int i = 0; i < t.items(); ++i)
+    if (t.above(i, 0.05)) ++t.res.grasped;
   t.res.sim_time = t.w.time();
   t.res.sphere_steps = t.w.steps() * static_cast<long>(t.w.grains().size());
 }
