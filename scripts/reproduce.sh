@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Reproduces the paper's planning figures as campaigns (docs/campaigns.md): Fig. 5 (planning time
-# of CERRT, CET, CEET on the three planar problems) and the 7-DOF figure (success of the six
-# planners against σ_motion on wam_wall), each run and then reported with its plots.
+# Reproduces the paper's figures as campaigns (docs/campaigns.md): Fig. 5 (planning time of
+# CERRT, CET, CEET on the three planar problems), the 7-DOF figure (success of the six planners
+# against σ_motion on wam_wall) and the pile study of §7 (roll and grasp success for H1–H3, R per
+# object of the bin-picking orders), each run and then reported with its plots.
 #
 #   bash scripts/reproduce.sh [smoke|quick|paper] [-o DIR] [--jobs J]
 #
@@ -39,7 +40,7 @@ if [[ $scale == paper ]]; then
 fi
 mkdir -p "$out"
 start=$(date +%s)
-for fig in fig5 fig6; do
+for fig in fig5 fig6 pile; do
   spec=$root/data/campaigns/${fig}_${scale}.json
   [[ -f $spec ]] || { echo "reproduce.sh: missing spec $spec" >&2; exit 2; }
   t0=$(date +%s)
@@ -49,7 +50,7 @@ for fig in fig5 fig6; do
   echo "== $fig: $(( $(date +%s) - t0 )) s"
 done
 echo "reproduce.sh $scale: $(( $(date +%s) - start )) s with $jobs job(s); reports:"
-for fig in fig5 fig6; do
+for fig in fig5 fig6 pile; do
   echo "  $out/$fig/report/summary.md"
   for svg in "$out/$fig/report"/*.svg; do echo "  $svg"; done
 done

@@ -58,6 +58,7 @@ endforeach()
 
 add_library(ece_app STATIC app/solve_problem.cpp app/execute_problem.cpp app/verified_solve.cpp app/contingent_fallback.cpp app/sequence_problem.cpp app/campaign_spec.cpp
                            app/shifted_problem.cpp app/campaign_run.cpp app/campaign_report.cpp app/campaign_ompl_log.cpp
+                           app/campaign_checkpoints.cpp app/campaign_pile_report.cpp
                            ${_ece_app_generated})
 add_library(ece::app ALIAS ece_app)
 target_link_libraries(ece_app PUBLIC ece_core PRIVATE $<BUILD_INTERFACE:ece_warnings>)
@@ -80,7 +81,8 @@ set_target_properties(ece_app PROPERTIES EXPORT_NAME app POSITION_INDEPENDENT_CO
 # policy drawing (viz/chart.hpp, viz/campaign_plots.hpp, viz/draw_policy.hpp). Linking it sets
 # ECE_COMPILED_VIZ, so draw_policy.hpp only declares drawPolicy. The scene and tree drawings stay
 # header-only.
-add_library(ece_viz STATIC viz/chart.cpp viz/campaign_plots.cpp viz/draw_policy.cpp)
+add_library(ece_viz STATIC viz/chart.cpp viz/campaign_plots.cpp viz/campaign_pile_plots.cpp
+                           viz/draw_policy.cpp)
 add_library(ece::viz ALIAS ece_viz)
 target_link_libraries(ece_viz PUBLIC ece_app PRIVATE $<BUILD_INTERFACE:ece_warnings>)
 target_compile_definitions(ece_viz PUBLIC ECE_COMPILED_VIZ)

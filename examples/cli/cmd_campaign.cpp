@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "campaign_pile.hpp"
 #include "command.hpp"
 #include "ece/app/campaign.hpp"
 #include "ece/app/campaign_report.hpp"
@@ -87,6 +88,8 @@ void guarded(F&& f, const CampaignArgs& a) {
     throw CLI::RuntimeError(std::string("campaign: ") + e.what(), 2);
   }
 }
+
+const ece::cli::RegisterPileCampaigns pile_kind;
 
 const ece::cli::Register reg{
     "campaign", [](CLI::App& app) {

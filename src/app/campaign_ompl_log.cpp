@@ -49,6 +49,27 @@ std::string number(double v) {
   return s.str();
 }
 
+/// The anytime checkpoints as OMPL progress data: property names with their SQL types, then per
+/// run one line of samples, each value followed by "," and each sample by ";" (Planner Arena
+/// plots them against time). Iteration checkpoints have no time in the line: time is nan there.
+void progressBlock(std::ostream& log, const CampaignSpec& spec, const CellRow& r) {
+  if (spec.checkpoints.empty() && spec.checkpoint_iterations.empty()) return;
+  log << "4 progress properties for each run\n"
+      << "time REAL\np pi REAL\nsolved BOOLEAN\niterations INTEGER\n"
+      << r.lines.size() << " runs\n";
+  for (const Json* l : r.lines) {
+    for (const auto& c : l->value("checkpoints", Json::array())) {
+      const std::string status = c.value("status", "UNKNOWN");
+      const double p = c.value("p_pi", 0.0);
+      const bool solved = status == "EXACT_SOLUTION" || (status == "APPROXIMATE_SOLUTION" && p > 0);
+      const Json& it = c.contains("iterations") ? c["iterations"] : Json(nullptr);
+      log << (c.contains("t") ? number(c["t"].get<double>()) : "nan") << "," << number(p) << ","
+          << solved << "," << (it.is_number() ? it.dump() : "nan") << ",;";
+    }
+    log << "\n";
+  }
+}
+
 }  // namespace
 
 std::string omplLog(const MergedResults& m, const ReportCell& cell) {
@@ -119,6 +140,7 @@ std::string omplLog(const MergedResults& m, const ReportCell& cell) {
           << (exec.contains("success_rate") ? number(exec["success_rate"].get<double>()) : "nan")
           << "; " << l->value("seed", std::uint64_t{0}) << "; " << l->value("key", "") << "; \n";
     }
+    progressBlock(log, m.spec, r);
     log << ".\n";
   }
   return log.str();
@@ -127,14 +149,15 @@ std::string omplLog(const MergedResults& m, const ReportCell& cell) {
 std::vector<std::string> writeReport(const MergedResults& m, const std::string& out) {
   namespace fs = std::filesystem;
   fs::create_directories(out);
-  const auto cells = reportCells(m);
+  const bool pile = m.spec.kind == "pile";  // no planner, no OMPL log: the study's tables
+  const auto cells = pile ? std::vector<ReportCell>{} : reportCells(m);
   std::vector<std::string> files;
   auto put = [&](const std::string& name, const std::string& text) {
     const std::string path = (fs::path(out) / name).string();
     io::writeFileAtomic(path, text);
     files.push_back(path);
   };
-  put("summary.md", summaryMarkdown(m, cells));
+  put("summary.md", pile ? pileSummaryMarkdown(m) : summaryMarkdown(m, cells));
   Json report;
   report["campaign"] = m.spec.name;
   report["fingerprint"] = m.spec.fingerprint;

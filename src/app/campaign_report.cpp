@@ -82,6 +82,46 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+/// A line's checkpoints into its row: P_success at each (P(π) when solved there, else 0).
+void addCheckpoints(const CampaignSpec& spec, const Json& l, CellRow& row) {
+  const std::size_t n = spec.checkpoints.size() + spec.checkpoint_iterations.size();
+  if (n == 0) return;
+  row.checkpoint_p_success.resize(n);
+  row.checkpoint_solved.resize(n, 0);
+  const Json cs = l.value("checkpoints", Json::array());
+  for (std::size_t k = 0; k < n && k < cs.size(); ++k) {
+    const bool ok = solvedLine(cs[k]);
+    row.checkpoint_p_success[k].push_back(ok ? cs[k].value("p_pi", 0.0) : 0.0);
+    row.checkpoint_solved[k] += ok;
+  }
+}
+
+/// Per planner: solved and P_success (mean [t 95 %]) at each checkpoint.
+void checkpointTable(std::ostringstream& md, const MergedResults& m, const ReportCell& c) {
+  const auto labels = checkpointLabels(m.spec);
+  if (labels.empty()) return;
+  md << "\nAnytime checkpoints: solved, P_success = mean of P(π) when solved there (else 0) "
+        "[95 % t]\n\n| planner |";
+  for (const auto& l : labels) md << " " << l << " |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < labels.size(); ++k) md << "---:|";
+  md << "\n";
+  for (const auto& r : c.rows) {
+    md << "| " << r.planner << " |";
+    for (std::size_t k = 0; k < labels.size(); ++k) {
+      if (k >= r.checkpoint_p_success.size() || r.checkpoint_p_success[k].empty()) {
+        md << " – |";
+        continue;
+      }
+      const auto& v = r.checkpoint_p_success[k];
+      const auto t = stats::meanInterval(v);
+      md << " " << r.checkpoint_solved[k] << "/" << v.size() << ", " << fixed(t.mean, 3) << " ["
+         << fixed(std::max(0.0, t.low), 3) << ", " << fixed(std::min(1.0, t.high), 3) << "] |";
+    }
+    md << "\n";
+  }
+}
+
 }  // namespace
 
 std::vector<ReportCell> reportCells(const MergedResults& m) {
@@ -119,8 +159,20 @@ std::vector<ReportCell> reportCells(const MergedResults& m) {
       row->executions += l["execution"].value("trials", 0);
       row->successes += l["execution"].value("successes", 0);
     }
+    addCheckpoints(m.spec, l, *row);
   }
   return cells;
+}
+
+std::vector<std::string> checkpointLabels(const CampaignSpec& spec) {
+  std::vector<std::string> out;
+  char buf[64];
+  for (double t : spec.checkpoints) {
+    std::snprintf(buf, sizeof buf, "%g s", t);
+    out.push_back(buf);
+  }
+  for (std::int64_t n : spec.checkpoint_iterations) out.push_back(std::to_string(n) + " it.");
+  return out;
 }
 
 std::string summaryMarkdown(const MergedResults& m, const std::vector<ReportCell>& cells) {
@@ -160,6 +212,7 @@ std::string summaryMarkdown(const MergedResults& m, const std::vector<ReportCell
       md << "| " << r.planner << " | " << r.runs << " | " << solved << " | " << time << " | " << ppi
          << " | " << exec << " | " << r.errors << " |\n";
     }
+    checkpointTable(md, m, c);
   }
   return md.str();
 }

@@ -20,6 +20,7 @@
 #include "ece/io/atomic_write.hpp"
 #include "ece/io/json_file.hpp"
 #include "ece/io/problem_io.hpp"
+#include "ece/planning/contingent_solver.hpp"
 #include "ece_build_info.hpp"  // generated: ECE_BUILD_COMMIT
 
 namespace ece::app {
@@ -69,6 +70,9 @@ Json executionOf(const scene::Problem& problem, Json plan, const CampaignSpec& s
   return e;
 }
 
+void solveRun(const CampaignSpec& spec, const CampaignRun& run, const std::atomic<bool>* interrupt,
+              Json& line, bool& cut);
+
 }  // namespace
 
 Json runCampaignRun(const CampaignSpec& spec, const CampaignRun& run,
@@ -78,33 +82,24 @@ Json runCampaignRun(const CampaignSpec& spec, const CampaignRun& run,
   line["key"] = run.key;
   line["index"] = run.index;
   line["problem"] = run.problem_name;
-  line["planner"] = run.planner;
-  Json over = Json::object();
-  for (const auto& [ptr, v] : run.overrides) over[ptr] = v;
-  line["overrides"] = std::move(over);
+  if (spec.kind == "plan") {
+    line["planner"] = run.planner;
+    Json over = Json::object();
+    for (const auto& [ptr, v] : run.overrides) over[ptr] = v;
+    line["overrides"] = std::move(over);
+  } else {
+    line["condition"] = run.condition_label;
+  }
   line["replicate"] = run.replicate;
   line["seed"] = run.seed;
   bool cut = false;
   try {
-    Json doc = io::readJsonFile(run.problem);
-    for (const auto& [ptr, v] : run.overrides) doc[Json::json_pointer(ptr)] = v;
-    const auto problem = io::parseProblemText(doc.dump(), run.problem);
-    SolveOptions so;
-    so.planner = run.planner;
-    so.seed = run.seed;
-    so.time_limit = spec.time_limit.value_or(std::numeric_limits<double>::infinity());
-    so.max_iterations = spec.max_iterations;
-    so.interrupt = interrupt;
-    const SolveResult r = solveProblem(problem, so);
-    cut = r.stop_reason == planning::StopReason::Interrupted;
-    line["status"] = std::string(planning::statusName(r.status));
-    line["stop_reason"] = std::string(core::stopReasonName(r.stop_reason));
-    line["time"] = r.time;
-    line["iterations"] = r.iterations;
-    line["tree_size"] = r.tree_size;
-    line["p_pi"] = r.p_pi;
-    if (spec.trials > 0 && solved(r) && !cut)
-      line["execution"] = executionOf(problem, r.plan, spec, run, interrupt, cut);
+    if (spec.kind != "plan") {
+      Json fields = campaignKind(spec).run(spec, run);  // named: items() does not own it
+      for (auto& [k, v] : fields.items()) line[k] = std::move(v);
+    } else {
+      solveRun(spec, run, interrupt, line, cut);
+    }
   } catch (const std::exception& e) {
     line["status"] = "ERROR";
     line["error"] = e.what();
@@ -116,6 +111,46 @@ Json runCampaignRun(const CampaignSpec& spec, const CampaignRun& run,
   line["host"] = hostName();
   return line;
 }
+
+namespace {
+
+/// A planning run's fields: solved (recording the changes of P(π) for the checkpoints), then
+/// executed when solved.
+void solveRun(const CampaignSpec& spec, const CampaignRun& run, const std::atomic<bool>* interrupt,
+              Json& line, bool& cut) {
+  {
+    Json doc = io::readJsonFile(run.problem);
+    for (const auto& [ptr, v] : run.overrides) doc[Json::json_pointer(ptr)] = v;
+    const auto problem = io::parseProblemText(doc.dump(), run.problem);
+    SolveOptions so;
+    so.planner = run.planner;
+    so.seed = run.seed;
+    so.time_limit = spec.time_limit.value_or(std::numeric_limits<double>::infinity());
+    so.max_iterations = spec.max_iterations;
+    so.interrupt = interrupt;
+    std::vector<TracePoint> trace;
+    const planning::ProgressObserver record = [&](const planning::ProgressPoint& p) {
+      trace.push_back({p.seconds, p.iterations, p.p_pi});
+    };
+    // solveVariant builds the planner where its settings cannot be reached: the scope hands it
+    // the observer on this thread, for this solve only.
+    const bool anytime = !spec.checkpoints.empty() || !spec.checkpoint_iterations.empty();
+    const planning::ScopedProgressObserver scope(anytime ? &record : nullptr);
+    const SolveResult r = solveProblem(problem, so);
+    cut = r.stop_reason == planning::StopReason::Interrupted;
+    line["status"] = std::string(planning::statusName(r.status));
+    line["stop_reason"] = std::string(core::stopReasonName(r.stop_reason));
+    line["time"] = r.time;
+    line["iterations"] = r.iterations;
+    line["tree_size"] = r.tree_size;
+    line["p_pi"] = r.p_pi;
+    if (anytime) line["checkpoints"] = campaignCheckpoints(spec, line, std::move(trace));
+    if (spec.trials > 0 && solved(r) && !cut)
+      line["execution"] = executionOf(problem, r.plan, spec, run, interrupt, cut);
+  }
+}
+
+}  // namespace
 
 std::set<std::string> finishedKeys(const std::string& dir) {
   std::set<std::string> keys;

@@ -113,6 +113,68 @@ void budgetFrom(const Fields& f, CampaignSpec& s) {
     f.fail("/budget", "needs time_limit, max_iterations or both");
 }
 
+/// "checkpoints" (seconds) or "checkpoint_iterations": strictly increasing, each below the
+/// budget it would be reached within (a checkpoint at or past it is the line itself).
+void checkpointsFrom(const Fields& f, CampaignSpec& s) {
+  const Json* t = f.find("checkpoints");
+  const Json* n = f.find("checkpoint_iterations");
+  if (t && n)
+    f.fail("/checkpoint_iterations",
+           "give checkpoints (seconds) or checkpoint_iterations, not both");
+  const Json* v = t ? t : n;
+  if (!v) return;
+  const std::string at = t ? "/checkpoints" : "/checkpoint_iterations";
+  if (!v->is_array() || v->empty() || v->size() > 100)
+    f.fail(at, "expected 1 to 100 increasing " + std::string(t ? "times in seconds" : "counts") +
+                   ", got " + v->dump());
+  // Without that budget any checkpoint the reader takes is reachable.
+  const bool bounded = t ? s.time_limit.has_value() : s.max_iterations.has_value();
+  const double limit = !bounded ? 0.0 : t ? *s.time_limit : static_cast<double>(*s.max_iterations);
+  const std::string budget =
+      t ? "/budget/time_limit (" + Json(limit).dump() + ")"
+        : "/budget/max_iterations (" + std::to_string(s.max_iterations.value_or(0)) + ")";
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const std::string ptr = at + "/" + std::to_string(i);
+    const double x = t ? f.number((*v)[i], ptr, 1e-3, 1e7)
+                       : static_cast<double>(f.integer((*v)[i], ptr, 1, std::int64_t{1} << 40));
+    const double prev = t ? (i ? s.checkpoints.back() : 0.0)
+                          : (i ? static_cast<double>(s.checkpoint_iterations.back()) : 0.0);
+    if (i > 0 && x <= prev)
+      f.fail(ptr, "expected more than the checkpoint before it (" + (*v)[i - 1].dump() + "), got " +
+                      (*v)[i].dump());
+    if (bounded && x >= limit)
+      f.fail(ptr, "expected less than " + budget + ", got " + (*v)[i].dump());
+    if (t)
+      s.checkpoints.push_back(x);
+    else
+      s.checkpoint_iterations.push_back(static_cast<std::int64_t>(x));
+  }
+}
+
+std::vector<std::string> files(const Fields& f, const std::string& key, bool required) {
+  std::vector<std::string> out;
+  if (!required && !f.find(key)) return out;
+  const auto dir = std::filesystem::path(f.file).parent_path();
+  for (const auto& p : f.strings(key)) out.push_back((dir / p).lexically_normal().string());
+  return out;
+}
+
+/// Kind "pile": pile files (their studies' conditions) and order files, R runs each.
+void pileFrom(const Fields& f, CampaignSpec& s) {
+  for (const char* k :
+       {"problems", "planners", "budget", "grid", "trials", "checkpoints", "checkpoint_iterations"})
+    if (f.find(k))
+      f.fail(std::string("/") + k,
+             "not a field of a pile campaign (fields: campaign, kind, seed, piles, orders, "
+             "replicates)");
+  s.piles = files(f, "piles", false);
+  s.orders = files(f, "orders", false);
+  if (s.piles.empty() && s.orders.empty())
+    f.fail("/piles", "a pile campaign needs piles (data/piles/*.json), orders or both");
+  if (const Json* v = f.find("replicates"))
+    s.replicates = static_cast<int>(f.integer(*v, "/replicates", 1, 100000));
+}
+
 }  // namespace
 
 CampaignSpec parseCampaign(const Json& doc, const std::string& file) {
@@ -128,9 +190,16 @@ CampaignSpec parseCampaign(const Json& doc, const std::string& file) {
   s.name = name->get<std::string>();
   if (const Json* v = f.find("seed"))
     s.seed = static_cast<std::uint64_t>(f.integer(*v, "/seed", 0, INT64_MAX));
-  const auto dir = std::filesystem::path(file).parent_path();
-  for (const auto& p : f.strings("problems"))
-    s.problems.push_back((dir / p).lexically_normal().string());
+  if (const Json* v = f.find("kind")) {
+    if (!v->is_string() || (*v != "plan" && *v != "pile"))
+      f.fail("/kind", "expected \"plan\" or \"pile\", got " + v->dump());
+    s.kind = v->get<std::string>();
+  }
+  if (s.kind == "pile") {
+    pileFrom(f, s);
+    return s;
+  }
+  s.problems = files(f, "problems", true);
   s.planners = f.strings("planners");
   for (std::size_t i = 0; i < s.planners.size(); ++i)
     if (!isKnownPlanner(s.planners[i]))
@@ -140,6 +209,7 @@ CampaignSpec parseCampaign(const Json& doc, const std::string& file) {
   if (const Json* v = f.find("trials"))
     s.trials = static_cast<int>(f.integer(*v, "/trials", 0, 10'000'000));
   budgetFrom(f, s);
+  checkpointsFrom(f, s);
   s.grid = gridFrom(f);
   std::int64_t runs =
       static_cast<std::int64_t>(s.problems.size() * s.planners.size()) * s.replicates;
@@ -164,7 +234,71 @@ std::uint64_t runSeed(std::uint64_t campaign_seed, const std::string& key) {
   return (z ^ (z >> 31)) & 0x7fffffffffffffffull;  // fits the problem files' signed seeds
 }
 
+namespace {
+
+std::map<std::string, CampaignKind>& kinds() {
+  static std::map<std::string, CampaignKind> k;  // filled before main: no lock needed
+  return k;
+}
+
+void addRun(std::vector<CampaignRun>& runs, std::map<std::string, int>& seen, CampaignRun run,
+            const CampaignSpec& spec) {
+  run.seed = runSeed(spec.seed, run.key);
+  run.index = static_cast<int>(runs.size());
+  if (!seen.emplace(run.key, run.index).second)
+    throw std::invalid_argument(spec.file + ": two runs share the key \"" + run.key +
+                                "\" (a file listed twice?)");
+  runs.push_back(std::move(run));
+}
+
+/// Kind "pile": every pile file's conditions × replicates, then every order file × replicates.
+std::vector<CampaignRun> expandPile(const CampaignSpec& spec) {
+  const CampaignKind& kind = campaignKind(spec);
+  std::vector<CampaignRun> runs;
+  std::map<std::string, int> seen;
+  for (const auto& file : spec.piles) {
+    const auto labels = kind.conditions(file);
+    for (std::size_t k = 0; k < labels.size(); ++k)
+      for (int r = 1; r <= spec.replicates; ++r) {
+        CampaignRun run;
+        run.problem = file;
+        run.problem_name = std::filesystem::path(file).stem().string();
+        run.condition = static_cast<int>(k);
+        run.condition_label = labels[k];
+        run.replicate = r;
+        run.key = run.problem_name + "/" + labels[k] + "/r" + std::to_string(r);
+        addRun(runs, seen, std::move(run), spec);
+      }
+  }
+  for (const auto& file : spec.orders)
+    for (int r = 1; r <= spec.replicates; ++r) {
+      CampaignRun run;
+      run.problem = file;
+      run.problem_name = std::filesystem::path(file).stem().string();
+      run.condition_label = "order";
+      run.replicate = r;
+      run.key = run.problem_name + "/order/r" + std::to_string(r);
+      addRun(runs, seen, std::move(run), spec);
+    }
+  return runs;
+}
+
+}  // namespace
+
+void registerCampaignKind(const std::string& name, CampaignKind kind) {
+  kinds()[name] = std::move(kind);
+}
+
+const CampaignKind& campaignKind(const CampaignSpec& spec) {
+  const auto it = kinds().find(spec.kind);
+  if (it == kinds().end())
+    throw std::invalid_argument(spec.file + ": /kind: campaigns of kind \"" + spec.kind +
+                                "\" are not built into this program (the ece tool runs them)");
+  return it->second;
+}
+
 std::vector<CampaignRun> expandCampaign(const CampaignSpec& spec) {
+  if (spec.kind == "pile") return expandPile(spec);
   std::vector<CampaignRun> runs;
   std::map<std::string, int> seen;
   std::vector<std::size_t> at(spec.grid.size(), 0);  // odometer over the grid

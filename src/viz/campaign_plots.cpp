@@ -195,9 +195,15 @@ void successPanel(Svg& s, const Panel& p, const Scale& xs, const std::string& wh
     for (const auto& pt : series[j]) {
       const auto& r = *pt.row;
       double v = 0, lo = 0, hi = 0;
-      if (which == "p_success") {
-        if (r.p_success.empty()) continue;
-        const auto t = stats::meanInterval(r.p_success);
+      const bool at_checkpoint = which.rfind("p_success@", 0) == 0;
+      if (which == "p_success" || at_checkpoint) {
+        // "p_success@k": P_success at the k-th anytime checkpoint, else over the whole run.
+        const std::size_t k = at_checkpoint ? std::stoul(which.substr(10)) : 0;
+        const std::vector<double>* ps = &r.p_success;
+        if (at_checkpoint)
+          ps = k < r.checkpoint_p_success.size() ? &r.checkpoint_p_success[k] : nullptr;
+        if (!ps || ps->empty()) continue;
+        const auto t = stats::meanInterval(*ps);
         v = t.mean;
         lo = std::max(0.0, t.low);
         hi = std::min(1.0, t.high);
@@ -259,6 +265,7 @@ std::string campaignSuccessPlot(const app::MergedResults& m,
   const Scale xs = linearScale(0.0, xmax > 0 ? xmax * 1.05 : 1.0), ys = linearScale(0.0, 1.0);
   const std::string xtitle = axisTitle(m.spec.grid[static_cast<std::size_t>(axis)]);
   const double w = 250, h = 190, top = 62;
+  const auto checkpoints = app::checkpointLabels(m.spec);  // a panel each, right of the two
   Svg s;
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const double y0 = top + static_cast<double>(k) * (h + 90);
@@ -269,6 +276,12 @@ std::string campaignSuccessPlot(const app::MergedResults& m,
     b.frame(s, keys[k], "executed success, ± 95 % Wilson");
     b.xAxis(s, xs, xtitle);
     successPanel(s, b, xs, "executed", planners, series[k]);
+    for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+      const Panel pc(70 + static_cast<double>(c + 2) * (w + 90), y0, w, h, ys);
+      pc.frame(s, keys[k] + " at " + checkpoints[c], "P_success at the checkpoint, ± 95 % t");
+      pc.xAxis(s, xs, xtitle);
+      successPanel(s, pc, xs, "p_success@" + std::to_string(c), planners, series[k]);
+    }
   }
   const double bottom =
       top + static_cast<double>(std::max<std::size_t>(keys.size(), 1) - 1) * (h + 90) + h;
@@ -278,7 +291,9 @@ std::string campaignSuccessPlot(const app::MergedResults& m,
   head.label(10, bottom + 70,
              "P_success over all runs (unsolved: 0); executed: pooled executions of solved runs",
              "start", 10, "fill=\"#555\"");
-  return document(std::max(70 + 2 * w + 110, 560.0), bottom + 80, head.text + s.text);
+  const double columns = 2.0 + static_cast<double>(checkpoints.size());
+  return document(std::max(70 + columns * w + (columns - 1) * 90 + 20, 560.0), bottom + 80,
+                  head.text + s.text);
 }
 
 std::vector<std::string> writeCampaignPlots(const app::MergedResults& m,
@@ -291,6 +306,10 @@ std::vector<std::string> writeCampaignPlots(const app::MergedResults& m,
     io::writeFileAtomic(path, text);
     files.push_back(path);
   };
+  if (m.spec.kind == "pile") {  // no planning times: the study's rates and R
+    put("pile.svg", campaignPilePlot(m));
+    return files;
+  }
   put("time.svg", campaignTimePlot(m, cells));
   if (const std::string success = campaignSuccessPlot(m, cells); !success.empty())
     put("success.svg", success);

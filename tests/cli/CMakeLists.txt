@@ -60,6 +60,7 @@ set_tests_properties(cli:sequence_execute_wam_wall PROPERTIES TIMEOUT 300)
 # Campaigns (docs/campaigns.md): a bad spec names the field; a SIGKILLed campaign resumes to the
 # results of an uninterrupted one (campaign_kill.sh).
 ece_cli_expect(campaign_unknown_planner 2 "campaign_bad_planner.json: /planners/1: unknown planner \"rrtstar\"" campaign list ${B}/campaign_bad_planner.json)
+ece_cli_expect(campaign_bad_checkpoint 2 "campaign_bad_checkpoint.json: /checkpoints/2: expected more than the checkpoint before it \\(60\\), got 30" campaign list ${B}/campaign_bad_checkpoint.json)
 ece_cli_expect(campaign_bad_shard 2 "--shard: expected K/N with 0 <= K < N.*4/4" campaign run ${B}/campaign_bad_planner.json -o x --shard 4/4)
 add_test(NAME cli:campaign_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill.sh $<TARGET_FILE:ece_cli> ${P}
@@ -69,6 +70,10 @@ add_test(NAME cli:campaign_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_report.sh $<TARGET_FILE:ece_cli> ${P}
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_report)
 set_tests_properties(cli:campaign_report PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_report")
+add_test(NAME cli:campaign_pile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_pile.sh $<TARGET_FILE:ece_cli> ${ECE_DATA_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_pile)
+set_tests_properties(cli:campaign_pile PROPERTIES TIMEOUT 900 PASS_REGULAR_EXPRESSION "PASS: campaign_pile")
 # scripts/reproduce.sh smoke: both bundled smoke campaigns, reported with their plots. Release
 # only: it is 63 planner runs (53 s with --jobs 2 in Release, several times that under ASan),
 # and the code it drives is the one campaign_kill and campaign_report run in the sanitizer build.

@@ -58,5 +58,25 @@ if command -v ompl_benchmark_statistics >/dev/null && command -v python3 >/dev/n
 else
   echo "ompl_benchmark_statistics not installed: the database check was skipped"
 fi
+# Anytime checkpoints: every line has one per checkpoint, success.svg a panel per checkpoint,
+# and the OMPL logs carry them as progress data (a row per run and checkpoint in the database).
+cat >anytime.json <<JSON
+{"campaign": "anytime_test", "seed": 2, "problems": ["$problems/gripper_pomdp.json"],
+ "planners": ["concerrt", "cerrt"], "budget": {"time_limit": 4}, "checkpoints": [0.5, 1, 2],
+ "grid": [{"pointer": "/sigma_motion", "values": [[0.1, 0.1]]}]}
+JSON
+"$ece" campaign run anytime.json -o anytime --jobs 2 >/dev/null 2>&1 || fail "anytime campaign failed"
+"$ece" campaign report anytime -o anytime_report >anytime.out 2>&1 || fail "anytime report failed: $(cat anytime.out)"
+grep -q "^4 progress properties for each run$" anytime_report/gripper_pomdp-0.log || fail "no progress block in the OMPL log"
+grep -q "^Anytime checkpoints" anytime_report/summary.md || fail "no checkpoint table in summary.md"
+if command -v python3 >/dev/null; then
+  python3 "$here/check_plots.py" anytime_report concerrt,cerrt success || fail "anytime plots (above)"
+fi
+if command -v ompl_benchmark_statistics >/dev/null && command -v python3 >/dev/null; then
+  ompl_benchmark_statistics anytime_report/*.log -d anytime.db >astats.out 2>&1 || fail "OMPL could not read the progress logs: $(tail -3 astats.out)"
+  progress=$(python3 -c "import sqlite3; print(sqlite3.connect('anytime.db').execute('select count(*) from progress where time is not null and p_pi is not null').fetchone()[0])")
+  [ "$progress" -eq 6 ] || fail "the OMPL progress table holds $progress rows, expected 6 (2 runs x 3 checkpoints)"
+  echo "OMPL progress table: $progress rows"
+fi
 cat report.out
 echo "PASS: campaign_report"

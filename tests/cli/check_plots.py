@@ -4,9 +4,9 @@
 Usage: check_plots.py REPORT_DIR PLANNERS(comma-separated) success|nosuccess
 
 time.svg (and success.svg when expected) must be well-formed XML, hold one series per planner
-and panel kind, and as many markers (class "point") per series as the report has cells for that
-planner: time and P_success a point per cell with a run that did not fail with ERROR, executed
-success a point per cell with executions. Exit status 1 with a message on the first mismatch.
+and panel kind (a P_success panel per anytime checkpoint too), and as many markers (class
+"point") per series as the report has cells for that planner: time and P_success a point per
+cell with a run that did not fail with ERROR, executed success a point per cell with executions. Exit status 1 with a message on the first mismatch.
 """
 import json
 import os
@@ -53,6 +53,10 @@ def main():
     if want_success:
         expect.update({("p_success", p): len(cells.get(p, ())) for p in planners})
         expect.update({("executed", p): len(executed.get(p, ())) for p in planners})
+        # A panel per anytime checkpoint, a point per cell as P_success's.
+        checkpoints = max((len(l.get("checkpoints", [])) for l in lines), default=0)
+        for k in range(checkpoints):
+            expect.update({(f"p_success@{k}", p): len(cells.get(p, ())) for p in planners})
     got = series(os.path.join(report, "time.svg"))
     success = os.path.join(report, "success.svg")
     if os.path.exists(success) != want_success:

@@ -38,6 +38,7 @@ struct CampaignAxis {
 struct CampaignSpec {
   std::string file;  ///< where it was read (messages)
   std::string name;
+  std::string kind = "plan";  ///< "plan" (problems × planners) or "pile" (the §7 study)
   std::uint64_t seed = 1;
   std::vector<std::string> problems;  ///< problem files, resolved against the spec's folder
   std::vector<std::string> planners;
@@ -45,7 +46,12 @@ struct CampaignSpec {
   int replicates = 1;              ///< seeds per cell
   std::optional<double> time_limit;
   std::optional<std::int64_t> max_iterations;
-  int trials = 0;           ///< executions M of every solved run (0: none)
+  int trials = 0;  ///< executions M of every solved run (0: none)
+  /// Anytime checkpoints: seconds, or iterations (deterministic), strictly increasing, each
+  /// below the budget; at most one of the two is non-empty.
+  std::vector<double> checkpoints;
+  std::vector<std::int64_t> checkpoint_iterations;
+  std::vector<std::string> piles, orders;  ///< kind "pile": pile and order files, resolved
   std::string fingerprint;  ///< hash of the spec's canonical text: shards of one spec share it
   Json source;              ///< the spec as read
 };
@@ -53,9 +59,11 @@ struct CampaignSpec {
 struct CampaignRun {
   int index = 0;        ///< position in the expanded list
   std::string key;      ///< "problem/planner/pointer=value/.../r<replicate>", unique in a campaign
-  std::string problem;  ///< file
+  std::string problem;  ///< file (kind "pile": the pile or order file)
   std::string problem_name;
   std::string planner;
+  int condition = -1;           ///< kind "pile": the condition's index in its study (-1: an order)
+  std::string condition_label;  ///< kind "pile": "N=5", "wall", ...
   std::vector<std::pair<std::string, Json>> overrides;  ///< (pointer, value)
   int replicate = 1;
   std::uint64_t seed = 0;
@@ -90,6 +98,34 @@ struct CampaignSummary {
   bool interrupted = false;
   std::string results_file;
 };
+
+/// A campaign kind whose runs need code above ece::app (the pile study: granular and the pile
+/// files' reader, examples/cli/campaign_pile.hpp): the program that has it registers it.
+struct CampaignKind {
+  /// The condition labels of one pile file, in its study's order (throws on a bad file).
+  std::function<std::vector<std::string>(const std::string& file)> conditions;
+  /// One run's result fields ("status" among them), merged into its line.
+  std::function<Json(const CampaignSpec&, const CampaignRun&)> run;
+};
+void registerCampaignKind(const std::string& name, CampaignKind kind);
+/// The registered kind, or std::invalid_argument naming the spec file.
+const CampaignKind& campaignKind(const CampaignSpec& spec);
+
+/// One recorded change of P(π) (planning/contingent_solver.hpp's ProgressPoint, as JSON-free
+/// numbers): the trace runCampaignRun keeps while a run solves.
+struct TracePoint {
+  double seconds = 0.0;
+  std::int64_t iterations = 0;
+  double p_pi = 0.0;
+};
+
+/// The line's "checkpoints" from its final fields (status, time, iterations, p_pi) and the
+/// trace: at each checkpoint the last trace point at or before it, or the final state once the
+/// run has ended. The trace is first made non-decreasing from the end (each value the minimum
+/// of it and every later one): π only grows, so a later estimate bounds an earlier policy's
+/// P(π) from above and a larger earlier estimate is sampling error; it then ends at the line's
+/// P(π). Iteration checkpoints carry no time, so a deterministic run's line stays the same bytes.
+Json campaignCheckpoints(const CampaignSpec& spec, const Json& line, std::vector<TracePoint> trace);
 
 /// Reads and checks a spec through the bounded reader; errors name the file and the field.
 CampaignSpec loadCampaign(const std::string& path, const io::ReadLimits& limits = {});

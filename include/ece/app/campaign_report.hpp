@@ -37,6 +37,10 @@ struct CellRow {
   /// P(π) · N_succ / N (§8).
   std::vector<double> p_success;
   int executions = 0, successes = 0;  ///< pooled over the solved runs
+  /// Per anytime checkpoint (the spec's order): per run without error, P(π) there when solved
+  /// there, else 0 (P_success at that checkpoint), and how many were solved there.
+  std::vector<std::vector<double>> checkpoint_p_success;
+  std::vector<int> checkpoint_solved;
   std::vector<const Json*> lines;
 };
 
@@ -53,6 +57,13 @@ std::vector<ReportCell> reportCells(const MergedResults& m);
 /// ompl_benchmark_statistics reads it): experiment header, the status enum, one block per
 /// planner with one row per run.
 std::string omplLog(const MergedResults& m, const ReportCell& cell);
+
+/// The checkpoints' column titles: "10 s" or "1000 it." (empty without checkpoints).
+std::vector<std::string> checkpointLabels(const CampaignSpec& spec);
+
+/// Kind "pile": roll and grasp success per study condition with Wilson 95 % intervals, and R
+/// (attempts per order) per object with a Student-t 95 % interval (campaign_pile_report.cpp).
+std::string pileSummaryMarkdown(const MergedResults& m);
 
 /// Markdown tables, one per cell.
 std::string summaryMarkdown(const MergedResults& m, const std::vector<ReportCell>& cells);

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,6 +31,37 @@
 #include "ece/planning/policy_graph.hpp"
 
 namespace ece::planning {
+
+/// A change of the verified P(π) during a solve: when (seconds since solve began), after how
+/// many iterations, and the new value. The anytime checkpoints of a campaign are read off these
+/// (docs/campaigns.md).
+struct ProgressPoint {
+  double seconds = 0.0;
+  std::int64_t iterations = 0;
+  double p_pi = 0.0;
+};
+using ProgressObserver = std::function<void(const ProgressPoint&)>;
+
+/// While one lives, the contingent solves of this thread that have no observer of their own
+/// report to `observer`. It reaches solvers built where no caller can set their settings (the
+/// compiled app::solveVariant); the innermost scope wins, and the previous one is restored.
+class ScopedProgressObserver {
+ public:
+  explicit ScopedProgressObserver(const ProgressObserver* observer) : previous_(slot()) {
+    slot() = observer;
+  }
+  ~ScopedProgressObserver() { slot() = previous_; }
+  ScopedProgressObserver(const ScopedProgressObserver&) = delete;
+  ScopedProgressObserver& operator=(const ScopedProgressObserver&) = delete;
+  static const ProgressObserver* current() { return slot(); }
+
+ private:
+  static const ProgressObserver*& slot() {
+    thread_local const ProgressObserver* observer = nullptr;
+    return observer;
+  }
+  const ProgressObserver* previous_;
+};
 
 struct ContingentSettings {
   double mahalanobis_epsilon = 2.0;  ///< ε_M (paper §5.2)
@@ -46,6 +78,11 @@ struct ContingentSettings {
   /// fresh draws reaching its belief (plus a floor), not to every open tree in turn (Alg. 2
   /// line 7, the default). Off by default: the paper's order, and the golden plans.
   bool expand_by_mass = false;
+  /// Called whenever the verified P(π) changes, in order, and once when the solve ends (with
+  /// its result: time, iterations, P(π)).
+  /// Empty: the thread's ScopedProgressObserver, if any; none costs a pointer test per
+  /// iteration.
+  ProgressObserver observer;
 };
 
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
@@ -122,6 +159,7 @@ class ContingentSolver {
 
   // Alg. 2 lines 6–11 (contingent_solver.hxx).
   PlannerStatus done(PlannerStatus s);
+  void reportProgress(double seconds, bool always);
   bool timeUp(const PlannerTerminationCondition& ptc) const;
   std::unique_ptr<E> makeExpand();
   bool isValid(Belief& b, std::vector<Cell<T>>& cells) const;
@@ -157,6 +195,8 @@ class ContingentSolver {
   double verify_seconds_per_draw_ = 0.0;       ///< measured by the last verify (timeUp's reserve)
   std::vector<std::vector<double>> verified_;  ///< outcome probabilities the last verify set
   PartitionSettings partition_settings_{};
+  const ProgressObserver* observer_ = nullptr;  ///< this solve's, or null
+  double reported_p_ = 0.0;                     ///< the P(π) last reported
 };
 
 }  // namespace ece::planning

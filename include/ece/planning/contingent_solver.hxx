@@ -19,6 +19,8 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
   verified_.clear();
   partition_settings_ = partition_.settings;
   graph_.clear(space_.sensor());
+  observer_ = settings_.observer ? &settings_.observer : ScopedProgressObserver::current();
+  reported_p_ = 0.0;
   if (const auto bad = space_.begin(ptc)) return space_.finish(*bad);
   auto b0 = space_.sampleInitialBelief(space_.settings().particles);
   if (!b0) return space_.finish(PlannerStatus::INVALID_START);
@@ -26,8 +28,11 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
   v0.belief = std::move(*b0);
   v0.observation = space_.firstObservation(v0.belief);
   graph_.setRoot(openNode(v0, {}));
-  if (std::as_const(graph_).node(graph_.root()).kind == PolicyNodeKind::Goal)
-    return space_.finish(PlannerStatus::EXACT_SOLUTION);
+  if (std::as_const(graph_).node(graph_.root()).kind == PolicyNodeKind::Goal) {
+    const PlannerStatus s = space_.finish(PlannerStatus::EXACT_SOLUTION);
+    reportProgress(space_.planningTime(), true);
+    return s;
+  }
   double last_report = 0.0;
   while (!timeUp(ptc)) {  // line 6: while P(π) < 1
     bool any = false;
@@ -38,6 +43,7 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
       any = true;
       space_.countIteration();
       expand(*e);  // lines 8–11
+      if (observer_) reportProgress(ptc.elapsed(), false);
       if (graph_.coverage() >= 1.0 - 1e-9) return done(PlannerStatus::EXACT_SOLUTION);
     }
     if (!any) break;  // nothing open: the dropped mass cannot come back
@@ -115,7 +121,19 @@ PlannerStatus ContingentSolver<T, E, P>::done(PlannerStatus s) {
     if (s == PlannerStatus::APPROXIMATE_SOLUTION && graph_.probability() <= 0.0)
       s = PlannerStatus::TIMEOUT;
   }
-  return space_.finish(s);
+  s = space_.finish(s);
+  reportProgress(space_.planningTime(), true);  // the solve's P(π) ends every trace
+  return s;
+}
+
+/// Tells the observer when the verified P(π) differs from what it was last told (every UPDATE
+/// re-estimates it; most iterations change nothing), and `always` at the end of the solve.
+template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>
+void ContingentSolver<T, E, P>::reportProgress(double seconds, bool always) {
+  const double p = graph_.probability();
+  if (!observer_ || (p == reported_p_ && !always)) return;
+  reported_p_ = p;
+  (*observer_)({seconds, space_.iterations(), p});
 }
 
 template <class T, ExpandPolicy<T> E, ContingentPartition<T> P>

@@ -36,8 +36,14 @@ std::string campaignTimePlot(const app::MergedResults& m,
 std::string campaignSuccessPlot(const app::MergedResults& m,
                                 const std::vector<app::ReportCell>& cells);
 
-/// Writes OUT/time.svg and, when the grid varies a noise parameter, OUT/success.svg (atomically);
-/// returns the paths written.
+/// Kind "pile": a panel per pile file with roll and grasp success per condition (Wilson 95 %
+/// intervals; series data-panel "roll" and "grasp"), and a panel of R per object (mean with a
+/// Student-t 95 % interval; data-panel "R") when the campaign has orders
+/// (src/viz/campaign_pile_plots.cpp).
+std::string campaignPilePlot(const app::MergedResults& m);
+
+/// Writes OUT/time.svg and, when the grid varies a noise parameter, OUT/success.svg (with a
+/// panel per anytime checkpoint), atomically; kind "pile": OUT/pile.svg. Returns the paths.
 std::vector<std::string> writeCampaignPlots(const app::MergedResults& m,
                                             const std::vector<app::ReportCell>& cells,
                                             const std::string& out);
