@@ -6,18 +6,20 @@
 #
 #   bash scripts/reproduce.sh [smoke|quick|paper] [-o DIR] [--jobs J]
 #
-#   smoke  CI: iteration budgets, deterministic, about a minute on 2 cores
-#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: 28 min with --jobs 2 on 2 cores
+#   smoke  CI: iteration budgets, deterministic, about two minutes on 2 cores (pile: 40 s)
+#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: 28 min with --jobs 2 on 2 cores,
+#          and pile_quick (10 trials per condition and orders per object): about 10 min more
 #   paper  the paper's budgets (500 min per 2-DOF run, 50 min per 7-DOF run, 20 seeds): weeks on
 #          one machine; run the specs' shards on a cluster instead (`ece campaign run --shard`)
 #
 # DIR (default results/<scale>) gets <fig>/runs (the campaign's results; re-running resumes) and
-# <fig>/report (summary.md, report.json, OMPL logs, time.svg, success.svg). The ece binary is
+# <fig>/report (summary.md, report.json, OMPL logs, time.svg, success.svg; the pile study:
+# pile.svg and no OMPL log). The ece binary is
 # $ECE, else build/bin/ece of this checkout, else `ece` on PATH.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scale=smoke out="" jobs=1
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while (($#)); do
   case $1 in
     smoke | quick | paper) scale=$1 ;;

@@ -60,6 +60,19 @@ std::vector<Group> groups(const app::MergedResults& m) {
   return out;
 }
 
+/// A condition's name under its markers, on two lines when it has a space ("light" /
+/// "pile-centred": four H2 names do not fit side by side), and its count below.
+void categoryLabel(Svg& s, double x, double bottom, const std::string& label, int n) {
+  const auto space = label.find(' ');
+  s.label(x, bottom + 14, label.substr(0, space), "middle", 9);
+  double y = bottom + 26;
+  if (space != std::string::npos) {
+    s.label(x, y, label.substr(space + 1), "middle", 9);
+    y += 12;
+  }
+  s.label(x, y, "n=" + std::to_string(n), "middle", 8, "fill=\"#555\"");
+}
+
 void ratePanel(Svg& s, const Panel& p, const Group& g) {
   const double n = static_cast<double>(g.cells.size());
   const char* kinds[] = {"roll", "grasp"};
@@ -80,8 +93,7 @@ void ratePanel(Svg& s, const Panel& p, const Group& g) {
   }
   for (std::size_t i = 0; i < g.cells.size(); ++i) {
     const double x = p.x((static_cast<double>(i) + 0.5) / n);
-    s.label(x, p.bottom() + 14, g.cells[i].label, "middle", 9);
-    s.label(x, p.bottom() + 26, "n=" + std::to_string(g.cells[i].n), "middle", 8, "fill=\"#555\"");
+    categoryLabel(s, x, p.bottom(), g.cells[i].label, g.cells[i].n);
   }
 }
 
@@ -98,9 +110,7 @@ void ordersPanel(Svg& s, const Panel& p, const Group& g) {
   s.close();
   for (std::size_t i = 0; i < g.cells.size(); ++i) {
     const double x = p.x((static_cast<double>(i) + 0.5) / n);
-    s.label(x, p.bottom() + 14, g.cells[i].label, "middle", 9);
-    s.label(x, p.bottom() + 26, "n=" + std::to_string(g.cells[i].attempts.size()), "middle", 8,
-            "fill=\"#555\"");
+    categoryLabel(s, x, p.bottom(), g.cells[i].label, static_cast<int>(g.cells[i].attempts.size()));
   }
 }
 
@@ -130,13 +140,13 @@ std::string campaignPilePlot(const app::MergedResults& m) {
   }
   Svg head;
   legend(head, 70, 16, {"roll", "grasp"});
-  head.label(10, top + h + 56,
+  head.label(10, top + h + 62,
              m.spec.name + ": " + std::to_string(m.spec.replicates) +
                  " trial(s) per condition and order(s) per object, " +
                  std::to_string(m.lines.size()) + "/" + std::to_string(m.expected) +
                  " runs recorded",
              "start", 10, "fill=\"#555\"");
-  return document(std::max(x0 - 70, 560.0), top + h + 70, head.text + s.text);
+  return document(std::max(x0 - 70, 560.0), top + h + 76, head.text + s.text);
 }
 
 }  // namespace ece::viz

@@ -10,7 +10,10 @@
 // A run's seed comes from the campaign seed and the run's key (runSeed), never from its position,
 // shard or slot, so a run gives the same result wherever it runs. A run that finished is never run
 // again (its key is in a results file of the directory); a killed campaign loses only the runs in
-// flight. The format is documented in docs/campaigns.md.
+// flight. Anytime checkpoints ("checkpoints", "checkpoint_iterations") add a run's status and
+// P(π) at given times or iterations to its line (campaignCheckpoints). Kind "pile" runs the §7
+// granular study through the same machinery; its runner is registered by the program that has
+// it (registerCampaignKind; the ece tool). The format is documented in docs/campaigns.md.
 #pragma once
 
 #include <atomic>
