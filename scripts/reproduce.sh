@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
-# Reproduces the paper's planning figures as campaigns (docs/campaigns.md): Fig. 5 (planning time
-# of CERRT, CET, CEET on the three planar problems) and the 7-DOF figure (success of the six
-# planners against σ_motion on wam_wall), each run and then reported with its plots.
+# Reproduces the paper's figures as campaigns (docs/campaigns.md): Fig. 5 (planning time of
+# CERRT, CET, CEET on the three planar problems), the 7-DOF figure (success of the six planners
+# against σ_motion on wam_wall) and the pile study of §7 (roll and grasp success for H1–H3, R per
+# object of the bin-picking orders), each run and then reported with its plots.
 #
 #   bash scripts/reproduce.sh [smoke|quick|paper] [-o DIR] [--jobs J]
 #
-#   smoke  CI: iteration budgets, deterministic, about a minute on 2 cores
-#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: 28 min with --jobs 2 on 2 cores
+#   smoke  CI: iteration budgets, deterministic, about two minutes on 2 cores (pile: 40 s)
+#   quick  20 s (2-DOF) and 60 s (7-DOF) per run, 10 and 3 seeds: 28 min with --jobs 2 on 2 cores,
+#          and pile_quick (10 trials per condition and orders per object): about 10 min more
 #   paper  the paper's budgets (500 min per 2-DOF run, 50 min per 7-DOF run, 20 seeds): weeks on
 #          one machine; run the specs' shards on a cluster instead (`ece campaign run --shard`)
 #
 # DIR (default results/<scale>) gets <fig>/runs (the campaign's results; re-running resumes) and
-# <fig>/report (summary.md, report.json, OMPL logs, time.svg, success.svg). The ece binary is
+# <fig>/report (summary.md, report.json, OMPL logs, time.svg, success.svg; the pile study:
+# pile.svg and no OMPL log). The ece binary is
 # $ECE, else build/bin/ece of this checkout, else `ece` on PATH.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 scale=smoke out="" jobs=1
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-2}"; }
 while (($#)); do
   case $1 in
     smoke | quick | paper) scale=$1 ;;
@@ -39,7 +42,7 @@ if [[ $scale == paper ]]; then
 fi
 mkdir -p "$out"
 start=$(date +%s)
-for fig in fig5 fig6; do
+for fig in fig5 fig6 pile; do
   spec=$root/data/campaigns/${fig}_${scale}.json
   [[ -f $spec ]] || { echo "reproduce.sh: missing spec $spec" >&2; exit 2; }
   t0=$(date +%s)
@@ -49,7 +52,7 @@ for fig in fig5 fig6; do
   echo "== $fig: $(( $(date +%s) - t0 )) s"
 done
 echo "reproduce.sh $scale: $(( $(date +%s) - start )) s with $jobs job(s); reports:"
-for fig in fig5 fig6; do
+for fig in fig5 fig6 pile; do
   echo "  $out/$fig/report/summary.md"
   for svg in "$out/$fig/report"/*.svg; do echo "  $svg"; done
 done
