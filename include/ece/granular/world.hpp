@@ -204,6 +204,7 @@ class World {
   void clumpDrift(int c);
   void syncClumpVelocities(int c);
   void syncMemberVelocities() const;
+  const std::vector<int>& freeGrains();
   void cullBodies();
   void buildNeighbors();
 
@@ -238,6 +239,8 @@ class World {
   // velocity-only sync after the second kick when q is unchanged (world_clump.hpp).
   std::vector<Vec3> arm_;
   std::vector<Mat3> clump_rot_;
+  std::vector<int> free_;                // freeGrains(): indices of the grains outside clumps
+  std::size_t members_ = 0;              // and how many are clump members
   std::vector<Eigen::Vector4d> unit_q_;  // a q per clump that normalising leaves bit for bit
   bool finalized_ = false;
   bool forces_valid_ = false;

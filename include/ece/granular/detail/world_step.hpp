@@ -63,17 +63,32 @@ ECE_INLINE void World::cullBodies() {
   }
 }
 
+// The grains that are no clump's member, in index order (kept until a grain is added).
+ECE_INLINE const std::vector<int>& World::freeGrains() {
+  if (free_.size() + members_ != grains_.size()) {
+    free_.clear();
+    members_ = 0;
+    for (int i = 0; i < static_cast<int>(grains_.size()); ++i) {
+      if (grains_[static_cast<std::size_t>(i)].clump < 0)
+        free_.push_back(i);
+      else
+        ++members_;
+    }
+  }
+  return free_;
+}
+
 ECE_INLINE void World::computeForces() {
   // Grow the history tables between steps if they get crowded (rare; not per step).
   if (prev_.size() * 3 > prev_.capacity()) growTables(prev_.capacity() * 4);
   cur_.clear();
   syncMemberVelocities();  // only when the forces are wanted between steps (a clump was added)
   const std::size_t n = grains_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    // a clump member carries its clump's mass; gravity acts once on the clump (clumpForces)
-    force_[i] = grains_[i].clump < 0 ? Vec3(grains_[i].mass * opt_.gravity) : Vec3::Zero();
-    torque_[i].setZero();
-  }
+  // a clump member carries its clump's mass; gravity acts once on the clump (clumpForces)
+  std::fill(force_.begin(), force_.end(), Vec3::Zero());
+  std::fill(torque_.begin(), torque_.end(), Vec3::Zero());
+  for (int i : freeGrains())
+    force_[static_cast<std::size_t>(i)] = grains_[static_cast<std::size_t>(i)].mass * opt_.gravity;
   for (Body& b : bodies_) {
     b.force.setZero();
     b.contacts = 0;
@@ -123,11 +138,10 @@ ECE_INLINE void World::step() {
   if (!forces_valid_) computeForces();
   // Velocity Verlet (kick-drift-kick, as LIGGGHTS nve/sphere); the velocity-dependent parts of
   // the contact force see the half-step velocity, exactly as in simulateNormalCollision().
-  const std::size_t n = grains_.size();
   const double h = 0.5 * dt_;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (int k : freeGrains()) {
+    const std::size_t i = static_cast<std::size_t>(k);
     Grain& s = grains_[i];
-    if (s.clump >= 0) continue;
     s.v += (h / s.mass) * force_[i];
     s.w += (h / s.inertia) * torque_[i];
     s.x += dt_ * s.v;
@@ -147,9 +161,9 @@ ECE_INLINE void World::step() {
           Eigen::AngleAxisd(wn * dt_, b.angular_velocity / wn).toRotationMatrix() * b.rotation;
   }
   computeForces();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (int k : free_) {
+    const std::size_t i = static_cast<std::size_t>(k);
     Grain& s = grains_[i];
-    if (s.clump >= 0) continue;
     s.v += (h / s.mass) * force_[i];
     s.w += (h / s.inertia) * torque_[i];
     if (lin_factor_ != 1.0) s.v *= lin_factor_;
