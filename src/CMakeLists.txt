@@ -28,7 +28,10 @@ set(ECE_APP_VARIANTS
     "concerrt=ConCerrtVariant,ContingentSolver,RandomExpand,ContactPartition"
     "concerrt_strict=ConCerrtStrictVariant,ContingentSolver,RandomExpand,StrictContactPartition"
     "concet=ConCetVariant,ContingentSolver,CetExpand,ContactPartition"
-    "conceet=ConCeetVariant,ContingentSolver,CeetExpand,ContactPartition")
+    "conceet=ConCeetVariant,ContingentSolver,CeetExpand,ContactPartition"
+    # the Π-guided planners (docs/guided.md): their Expand is in ece::sequencing (5th field)
+    "cesrt=CesrtVariant,ConformantSolver,SequenceExpand,NoPartition,sequencing"
+    "concesrt=ConCesrtVariant,ContingentSolver,SequenceExpand,ContactPartition,sequencing")
 
 set(_ece_app_generated)
 foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
@@ -50,6 +53,11 @@ foreach(_robot_entry IN LISTS ECE_APP_ROBOTS)
     list(GET _fields 1 SOLVER)
     list(GET _fields 2 EXPAND)
     list(GET _fields 3 PARTITION)
+    set(EXPAND_NS planning)
+    list(LENGTH _fields _nfields)
+    if(_nfields GREATER 4)
+      list(GET _fields 4 EXPAND_NS)
+    endif()
     set(_file "${CMAKE_CURRENT_BINARY_DIR}/app/${_robot_name}_${_variant_name}_solver.cpp")
     configure_file(app/solver.cpp.in "${_file}" @ONLY)
     list(APPEND _ece_app_generated "${_file}")

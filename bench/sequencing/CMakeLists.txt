@@ -1,1 +1,2 @@
 ece_add_bench(sequencing bench_sequencing.cpp)
+ece_add_bench(sequence_guided bench_sequence_guided.cpp)

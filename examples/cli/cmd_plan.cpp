@@ -175,6 +175,8 @@ void runPlan(const PlanOptions& o, bool seed_given) {
               << ece::planning::stopReasonName(r.stop_reason) << "\ntime        " << r.time
               << " s\niterations  " << r.iterations << "\ntree size   " << r.tree_size
               << "\nplan steps  " << r.plan["steps"].size() << "\nP(pi)       " << r.p_pi << "\n";
+    if (r.plan.contains("guidance"))  // cesrt, concesrt: Π, or CEET's spheres without one
+      std::cout << "guidance    " << r.plan["guidance"]["kind"].get<std::string>() << "\n";
     if (fallback) printFallback(*fallback);
     if (verified) {
       const auto& rep = verified->best_report;
@@ -209,7 +211,9 @@ const ece::cli::Register reg{
       sub->add_option("--planner", o->planner,
                       "Planner: cerrt, cet, ceet (conformant; paper 4, 6), concerrt, concet, "
                       "conceet (contingent policy; --svg draws it), concerrt_strict (no part "
-                      "dropped), or rrt (N=1, sigma=0, gamma=0)")
+                      "dropped), cesrt / concesrt (guided by the ECE sequence; CEET's spheres "
+                      "when no sequence exists, said in the plan's \"guidance\"), or rrt (N=1, "
+                      "sigma=0, gamma=0)")
           ->check(CLI::IsMember(ece::app::plannerNames()));
       auto* seed = sub->add_option("--seed", o->seed, "Random seed (default: the problem's)");
       sub->add_option("--time-limit", o->time_limit, "Seconds (default: the problem's)")

@@ -11,7 +11,8 @@ namespace ece::app {
 
 const std::vector<std::string>& plannerNames() {
   static const std::vector<std::string> names{"cerrt", "concerrt", "concerrt_strict", "rrt",
-                                              "cet",   "ceet",     "concet",          "conceet"};
+                                              "cet",   "ceet",     "concet",          "conceet",
+                                              "cesrt", "concesrt"};
   return names;
 }
 

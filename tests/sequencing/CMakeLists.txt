@@ -1,3 +1,4 @@
 ece_add_test(sequencing_graph test_ece_graph.cpp)
 ece_add_test(sequencing_search test_search.cpp)
 ece_add_test(sequencing_problems test_sequence_problems.cpp)
+ece_add_test(sequencing_guided test_sequence_guided.cpp COST 30)

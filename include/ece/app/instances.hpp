@@ -21,6 +21,7 @@
 #include "ece/planning/guided.hpp"
 #include "ece/planning/planner.hpp"
 #include "ece/planning/variants.hpp"
+#include "ece/sequencing/sequence_guided.hpp"
 
 namespace ece::app {
 
@@ -28,7 +29,8 @@ namespace ece::app {
 using BundledVariants =
     planning::VariantList<planning::CerrtVariant, planning::ConCerrtVariant,
                           planning::ConCerrtStrictVariant, planning::CetVariant,
-                          planning::CeetVariant, planning::ConCetVariant, planning::ConCeetVariant>;
+                          planning::CeetVariant, planning::ConCetVariant, planning::ConCeetVariant,
+                          sequencing::CesrtVariant, sequencing::ConCesrtVariant>;
 
 /// Solve `problem` with variant V on `robot` (src/app/solve_variant.hxx).
 template <class V, class R>
@@ -37,18 +39,25 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
 }  // namespace ece::app
 
 // KW is `extern template` (declaration) or `template` (definition, in src/app).
-#define ECE_APP_SOLVE_VARIANT(KW, R, V)                                 \
-  KW ece::app::SolveResult ece::app::solveVariant<ece::planning::V, R>( \
+// NS: the namespace of the variant tag (planning; sequencing for the Π-guided ones).
+#define ECE_APP_SOLVE_VARIANT_IN(KW, R, NS, V)                    \
+  KW ece::app::SolveResult ece::app::solveVariant<ece::NS::V, R>( \
       const R&, const ece::scene::Problem&, const ece::app::SolveOptions&)
+#define ECE_APP_SOLVE_VARIANT(KW, R, V) ECE_APP_SOLVE_VARIANT_IN(KW, R, planning, V)
 // The planner type of variant V on robot R, and what every caller does with one: its plan and
 // tree JSON (each variant) and its policy's executions (the contingent ones).
-#define ECE_APP_PLANNER(R, V) ::ece::planning::V::Planner<::ece::app::ProblemTraits<R>>
-#define ECE_APP_PLANNER_JSON(KW, R, V)                                                         \
-  KW ::ece::app::Json ece::app::planJson<ECE_APP_PLANNER(R, V)>(const ECE_APP_PLANNER(R, V)&); \
-  KW ::ece::app::Json ece::app::treeJson<ECE_APP_PLANNER(R, V)>(const ECE_APP_PLANNER(R, V)&)
-#define ECE_APP_EXECUTE_CONTINGENT(KW, R, V)                                         \
-  KW ::ece::app::ExecutionReport ece::app::executeContingent<ECE_APP_PLANNER(R, V)>( \
-      const ECE_APP_PLANNER(R, V)&, const ::ece::app::ExecuteOptions&)
+#define ECE_APP_PLANNER_IN(R, NS, V) ::ece::NS::V::Planner<::ece::app::ProblemTraits<R>>
+#define ECE_APP_PLANNER(R, V) ECE_APP_PLANNER_IN(R, planning, V)
+#define ECE_APP_PLANNER_JSON_IN(KW, R, NS, V)                           \
+  KW ::ece::app::Json ece::app::planJson<ECE_APP_PLANNER_IN(R, NS, V)>( \
+      const ECE_APP_PLANNER_IN(R, NS, V)&);                             \
+  KW ::ece::app::Json ece::app::treeJson<ECE_APP_PLANNER_IN(R, NS, V)>( \
+      const ECE_APP_PLANNER_IN(R, NS, V)&)
+#define ECE_APP_PLANNER_JSON(KW, R, V) ECE_APP_PLANNER_JSON_IN(KW, R, planning, V)
+#define ECE_APP_EXECUTE_CONTINGENT_IN(KW, R, NS, V)                                         \
+  KW ::ece::app::ExecutionReport ece::app::executeContingent<ECE_APP_PLANNER_IN(R, NS, V)>( \
+      const ECE_APP_PLANNER_IN(R, NS, V)&, const ::ece::app::ExecuteOptions&)
+#define ECE_APP_EXECUTE_CONTINGENT(KW, R, V) ECE_APP_EXECUTE_CONTINGENT_IN(KW, R, planning, V)
 // The execution loop of a policy graph, shared by every contingent variant on robot R.
 #define ECE_APP_EXECUTE_POLICY(KW, R)                                                       \
   KW ::ece::app::ExecutionReport                                                            \
@@ -66,27 +75,32 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
   ece::policy::simulateParticle<::ece::app::ProblemTraits<R>::Context>(                \
       const ::ece::app::ProblemTraits<R>::Context&, const ::ece::belief::Particle<R>&, \
       const ::ece::policy::Action<R>&, ::ece::belief::Rng&)
-#define ECE_APP_ROBOT_INSTANCES(KW, R)                      \
-  ECE_APP_EXECUTE_POLICY(KW, R);                            \
-  ECE_APP_SIMULATE_PARTICLE(KW, R);                         \
-  ECE_APP_SOLVE_VARIANT(KW, R, CerrtVariant);               \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtVariant);            \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtStrictVariant);      \
-  ECE_APP_SOLVE_VARIANT(KW, R, CetVariant);                 \
-  ECE_APP_SOLVE_VARIANT(KW, R, CeetVariant);                \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCetVariant);              \
-  ECE_APP_SOLVE_VARIANT(KW, R, ConCeetVariant);             \
-  ECE_APP_PLANNER_JSON(KW, R, CerrtVariant);                \
-  ECE_APP_PLANNER_JSON(KW, R, ConCerrtVariant);             \
-  ECE_APP_PLANNER_JSON(KW, R, ConCerrtStrictVariant);       \
-  ECE_APP_PLANNER_JSON(KW, R, CetVariant);                  \
-  ECE_APP_PLANNER_JSON(KW, R, CeetVariant);                 \
-  ECE_APP_PLANNER_JSON(KW, R, ConCetVariant);               \
-  ECE_APP_PLANNER_JSON(KW, R, ConCeetVariant);              \
-  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtVariant);       \
-  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtStrictVariant); \
-  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCetVariant);         \
-  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCeetVariant)
+#define ECE_APP_ROBOT_INSTANCES(KW, R)                          \
+  ECE_APP_EXECUTE_POLICY(KW, R);                                \
+  ECE_APP_SIMULATE_PARTICLE(KW, R);                             \
+  ECE_APP_SOLVE_VARIANT(KW, R, CerrtVariant);                   \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtVariant);                \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCerrtStrictVariant);          \
+  ECE_APP_SOLVE_VARIANT(KW, R, CetVariant);                     \
+  ECE_APP_SOLVE_VARIANT(KW, R, CeetVariant);                    \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCetVariant);                  \
+  ECE_APP_SOLVE_VARIANT(KW, R, ConCeetVariant);                 \
+  ECE_APP_PLANNER_JSON(KW, R, CerrtVariant);                    \
+  ECE_APP_PLANNER_JSON(KW, R, ConCerrtVariant);                 \
+  ECE_APP_PLANNER_JSON(KW, R, ConCerrtStrictVariant);           \
+  ECE_APP_PLANNER_JSON(KW, R, CetVariant);                      \
+  ECE_APP_PLANNER_JSON(KW, R, CeetVariant);                     \
+  ECE_APP_PLANNER_JSON(KW, R, ConCetVariant);                   \
+  ECE_APP_PLANNER_JSON(KW, R, ConCeetVariant);                  \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtVariant);           \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCerrtStrictVariant);     \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCetVariant);             \
+  ECE_APP_EXECUTE_CONTINGENT(KW, R, ConCeetVariant);            \
+  ECE_APP_SOLVE_VARIANT_IN(KW, R, sequencing, CesrtVariant);    \
+  ECE_APP_SOLVE_VARIANT_IN(KW, R, sequencing, ConCesrtVariant); \
+  ECE_APP_PLANNER_JSON_IN(KW, R, sequencing, CesrtVariant);     \
+  ECE_APP_PLANNER_JSON_IN(KW, R, sequencing, ConCesrtVariant);  \
+  ECE_APP_EXECUTE_CONTINGENT_IN(KW, R, sequencing, ConCesrtVariant)
 
 // Declared here for every includer; src/app defines each after this declaration.
 ECE_APP_ROBOT_INSTANCES(extern template, ::ece::robot::PlanarGripper);

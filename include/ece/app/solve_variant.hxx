@@ -30,6 +30,23 @@ void finalBelief(const R& robot, const Pl& planner, SolveResult& r) {
   r.final_max_tool_error = worst;
 }
 
+/// The Π-guided planners record what guided them: Π, or the workspace fallback when no Π
+/// reaches the goal (never presented as Π guidance). The other planners' plans are unchanged.
+template <class Pl>
+void guidanceBlock(const Pl& planner, SolveResult& r) {
+  using E = typename Pl::ExpandType;
+  if constexpr (requires { E::describe(planner.context(), planner.problem()); }) {
+    const auto s = r.status;
+    if (s == planning::PlannerStatus::INVALID_START || s == planning::PlannerStatus::INVALID_GOAL ||
+        s == planning::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+      return;  // no expansion was built
+    if constexpr (Pl::kContingent)
+      r.plan["guidance"] = E::describe(planner.context(), planner.problem());
+    else
+      r.plan["guidance"] = planner.expansion().guidanceJson();
+  }
+}
+
 }  // namespace detail
 
 template <class V, class R>
@@ -67,6 +84,7 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
   r.plan["planner"] = o.planner;
   r.plan["problem"] = problem.name;
   r.plan["robot"] = problem.robot.type;
+  detail::guidanceBlock(planner, r);
   if (o.want_tree) r.tree = treeJson(planner);
   if constexpr (!decltype(planner)::kContingent) detail::finalBelief(robot, planner, r);
   return r;

@@ -26,6 +26,7 @@
 #include "ece/robot/planar_gripper.hpp"
 #include "ece/robot/wam.hpp"
 #include "ece/sensing/any_sensor.hpp"
+#include "ece/sequencing/expand_sequence.hpp"
 
 namespace ece::app {
 
@@ -35,20 +36,26 @@ using ProblemTraits = planning::PlannerTraits<R, sensing::AnySensor, policy::Any
 
 }  // namespace ece::app
 
-// KW is `extern template` (declaration) or `template` (definition, in src/app).
-#define ECE_APP_SOLVER(KW, R, Solver, Expand, Partition)                                  \
-  KW class ::ece::planning::Solver<::ece::app::ProblemTraits<R>,                          \
-                                   ::ece::planning::Expand<::ece::app::ProblemTraits<R>>, \
+// KW is `extern template` (declaration) or `template` (definition, in src/app). NS is the
+// namespace of the Expand: planning, or sequencing for the Π-guided one (it reads the ECE graph,
+// and sequencing sits above planning).
+#define ECE_APP_SOLVER_IN(KW, R, Solver, NS, Expand, Partition)                     \
+  KW class ::ece::planning::Solver<::ece::app::ProblemTraits<R>,                    \
+                                   ::ece::NS::Expand<::ece::app::ProblemTraits<R>>, \
                                    ::ece::planning::Partition<::ece::app::ProblemTraits<R>>>
-#define ECE_APP_ROBOT_SOLVERS(KW, R)                                             \
-  KW class ::ece::planning::BeliefSpace<::ece::app::ProblemTraits<R>>;           \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, RandomExpand, NoPartition);            \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, CetExpand, NoPartition);               \
-  ECE_APP_SOLVER(KW, R, ConformantSolver, CeetExpand, NoPartition);              \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, ContactPartition);       \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, StrictContactPartition); \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, CetExpand, ContactPartition);          \
-  ECE_APP_SOLVER(KW, R, ContingentSolver, CeetExpand, ContactPartition)
+#define ECE_APP_SOLVER(KW, R, Solver, Expand, Partition) \
+  ECE_APP_SOLVER_IN(KW, R, Solver, planning, Expand, Partition)
+#define ECE_APP_ROBOT_SOLVERS(KW, R)                                                   \
+  KW class ::ece::planning::BeliefSpace<::ece::app::ProblemTraits<R>>;                 \
+  ECE_APP_SOLVER(KW, R, ConformantSolver, RandomExpand, NoPartition);                  \
+  ECE_APP_SOLVER(KW, R, ConformantSolver, CetExpand, NoPartition);                     \
+  ECE_APP_SOLVER(KW, R, ConformantSolver, CeetExpand, NoPartition);                    \
+  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, ContactPartition);             \
+  ECE_APP_SOLVER(KW, R, ContingentSolver, RandomExpand, StrictContactPartition);       \
+  ECE_APP_SOLVER(KW, R, ContingentSolver, CetExpand, ContactPartition);                \
+  ECE_APP_SOLVER(KW, R, ContingentSolver, CeetExpand, ContactPartition);               \
+  ECE_APP_SOLVER_IN(KW, R, ConformantSolver, sequencing, SequenceExpand, NoPartition); \
+  ECE_APP_SOLVER_IN(KW, R, ContingentSolver, sequencing, SequenceExpand, ContactPartition)
 
 // Declared here for every includer; src/app defines each after this declaration.
 ECE_APP_ROBOT_SOLVERS(extern template, ::ece::robot::PlanarGripper);
