@@ -24,6 +24,9 @@
 // (workspace spheres), and guidanceJson() says "workspace_fallback": this is not Π guidance.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
