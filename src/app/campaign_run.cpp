@@ -132,10 +132,8 @@ void solveRun(const CampaignSpec& spec, const CampaignRun& run, const std::atomi
     const planning::ProgressObserver record = [&](const planning::ProgressPoint& p) {
       trace.push_back({p.seconds, p.iterations, p.p_pi});
     };
-    // solveVariant builds the planner where its settings cannot be reached: the scope hands it
-    // the observer on this thread, for this solve only.
     const bool anytime = !spec.checkpoints.empty() || !spec.checkpoint_iterations.empty();
-    const planning::ScopedProgressObserver scope(anytime ? &record : nullptr);
+    if (anytime) so.progress = record;
     const SolveResult r = solveProblem(problem, so);
     cut = r.stop_reason == planning::StopReason::Interrupted;
     line["status"] = std::string(planning::statusName(r.status));

@@ -40,8 +40,10 @@ std::string conformantCounterpart(const std::string& contingent_planner) {
   if (contingent_planner == "concerrt" || contingent_planner == "concerrt_strict") return "cerrt";
   if (contingent_planner == "concet") return "cet";
   if (contingent_planner == "conceet") return "ceet";
-  throw std::invalid_argument("--conformant-share: planner \"" + contingent_planner +
-                              "\" is not contingent (concerrt, concerrt_strict, concet, conceet)");
+  if (contingent_planner == "concesrt") return "cesrt";
+  throw std::invalid_argument(
+      "--conformant-share: planner \"" + contingent_planner +
+      "\" is not contingent (concerrt, concerrt_strict, concet, conceet, concesrt)");
 }
 
 FallbackResult solveWithFallback(const scene::Problem& problem, const SolveOptions& o,

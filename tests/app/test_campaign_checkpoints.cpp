@@ -45,11 +45,8 @@ TEST_CASE("campaign: the contingent solver reports each change of P(pi), the las
   o.planner = "concerrt";
   o.seed = 3;
   o.max_iterations = 3000;
-  ea::SolveResult r;
-  {
-    const ece::planning::ScopedProgressObserver scope(&record);
-    r = ea::solveProblem(problem, o);
-  }
+  o.progress = record;
+  const ea::SolveResult r = ea::solveProblem(problem, o);
   REQUIRE(r.p_pi > 0.0);
   REQUIRE(!trace.empty());
   CHECK(trace.back().p_pi == r.p_pi);
@@ -60,8 +57,9 @@ TEST_CASE("campaign: the contingent solver reports each change of P(pi), the las
     CHECK(trace[i].iterations >= trace[i - 1].iterations);
     CHECK(trace[i].seconds >= trace[i - 1].seconds);
   }
-  // Out of its scope the observer hears nothing.
+  // A solve without the option reports nothing to it.
   const std::size_t n = trace.size();
+  o.progress = {};
   (void)ea::solveProblem(problem, o);
   CHECK(trace.size() == n);
 }

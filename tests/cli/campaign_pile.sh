@@ -63,5 +63,5 @@ grep -q 'bad2.json: /kind: expected "plan" or "pile", got "piles"' bad2.out || f
 echo '{"hypothesis": "h4"}' >h4.json
 echo '{"campaign": "x", "kind": "pile", "piles": ["h4.json"]}' >bad3.json
 "$ece" campaign list bad3.json >bad3.out 2>&1 && fail "a bad pile file was accepted"
-grep -q 'h4.json: /hypothesis: expected one of h1, h2, h3, got "h4"' bad3.out || fail "bad3: $(cat bad3.out)"
+grep -q 'h4.json: /hypothesis: expected one of h1, h2, h2_cylinders, h3, got "h4"' bad3.out || fail "bad3: $(cat bad3.out)"
 echo "PASS: campaign_pile"

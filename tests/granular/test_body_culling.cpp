@@ -15,18 +15,6 @@ using namespace ece::granular;
 
 namespace {
 
-Material objectMaterial() {
-  Material m;
-  m.name = "object";
-  m.youngs_modulus = 5e6;
-  m.poisson_ratio = 0.45;
-  m.restitution = 0.5;
-  m.friction = 0.5;
-  m.rolling_friction = 0.05;
-  m.spinning_friction = 0.05;
-  return m;
-}
-
 // Independent reference: does a sphere overlap an axis-aligned box or lie below a plane?
 bool overlapsBox(const Vec3& x, double r, const Vec3& c, const Vec3& h) {
   const Vec3 d = ((x - c).cwiseAbs() - h).cwiseMax(0.0);
@@ -71,7 +59,7 @@ TEST_CASE("body culling keeps every member's contact with boxes and the floor",
   int touching_box = 0, culled_checked = 0;
   for (int trial = 0; trial < 300; ++trial) {
     World w({.rule = CombineRule::Physical, .gravity = Vec3::Zero(), .dt = 1e-6});
-    const int mat = w.addMaterial(objectMaterial());
+    const int mat = w.addMaterial(tennisBall(0.06));
     const int fl = w.addMaterial(rigidSurface("floor"));
     const int floor = w.addHalfSpace({0, 0, 0}, {0, 0, 1}, fl);
     const int box = w.addBox(box_c, Mat3::Identity(), box_h, fl);
@@ -102,7 +90,7 @@ TEST_CASE("a clump scene with a moving paddle steps to recorded bits", "[granula
   // bits must not move. IEEE double without FMA contraction (the build sets no -march), so g++
   // and clang agree.
   World w({.rule = CombineRule::PyBullet});
-  const int mat = w.addMaterial(objectMaterial());
+  const int mat = w.addMaterial(tennisBall(0.06));
   const int surf = w.addMaterial(rigidSurface("bin"));
   w.addHalfSpace({0, 0, 0}, {0, 0, 1}, surf);
   w.addBox({-0.02, 0, 0.05}, Mat3::Identity(), {0.02, 0.2, 0.05}, surf);
@@ -122,5 +110,5 @@ TEST_CASE("a clump scene with a moving paddle steps to recorded bits", "[granula
     w.step();
   }
   CHECK(w.newContacts() > 20);
-  CHECK(stateHash(w) == 0x624ec7069fefc5ceull);
+  CHECK(stateHash(w) == 0x9cecfb4914da74fbull);
 }

@@ -20,6 +20,7 @@
 
 #include "ece/belief/belief.hpp"
 #include "ece/geometry/shapes.hpp"
+#include "ece/planning/progress.hpp"
 #include "ece/planning/status.hpp"
 #include "ece/scene/problem.hpp"
 
@@ -42,6 +43,9 @@ struct SolveOptions {
   bool certified_steps = true;
   /// Contingent planners: expand open beliefs by their reach mass (ContingentSettings).
   bool expand_by_mass = false;
+  /// Contingent planners: called at each change of the verified P(π) and once at the end
+  /// (ContingentSettings::observer); conformant planners never call it.
+  planning::ProgressObserver progress;
 };
 
 struct SolveResult {

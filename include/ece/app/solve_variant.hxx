@@ -66,8 +66,10 @@ SolveResult solveVariant(const R& robot, const scene::Problem& problem, const So
       robot, problem.scene, makeSensor(problem.sensor), makeNoise<R::kDof>(problem, baseline), pp,
       c.planner);
   configure(planner, c);
-  if constexpr (decltype(planner)::kContingent)
+  if constexpr (decltype(planner)::kContingent) {
     planner.contingentSettings().expand_by_mass = o.expand_by_mass;
+    planner.contingentSettings().observer = o.progress;
+  }
   planning::PlannerTerminationCondition ptc(
       o.time_limit.value_or(problem.params.time_limit),
       o.max_iterations.value_or(problem.params.max_iterations));

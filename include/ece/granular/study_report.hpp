@@ -103,44 +103,31 @@ inline nlohmann::ordered_json conditionJson(const Condition& cond,
     ss += r.sphere_steps;
   }
   const auto ci = stats::wilsonInterval(k, trials);
+  nlohmann::ordered_json j = {{"ball_mass_kg", cond.config.ball_mass},
+                              {"balls", cond.config.balls},
+                              {"dt_s", results[0].dt},
+                              {"label", cond.label},
+                              {"layout", toString(cond.config.layout)},
+                              {"n", trials},
+                              {"object_centred", cond.config.object_centred},
+                              {"per_trial", tr},
+                              {"rate", static_cast<double>(k) / trials},
+                              {"sim_seconds_total", sim},
+                              {"sphere_steps_total", ss},
+                              {"successes", k},
+                              {"wilson95", {ci.low, ci.high}},
+                              {"x", cond.x}};
   if (!cond.config.object.empty()) {  // clumps: the preset decides mass and shape
-    const ObjectPreset o = objectPreset(cond.config.object);
-    return {{"balls", cond.config.balls},
-            {"dt_s", results[0].dt},
-            {"item_mass_kg", o.mass},
-            {"label", cond.label},
-            {"layout", toString(cond.config.layout)},
-            {"n", trials},
-            {"object", cond.config.object},
-            {"object_centred", cond.config.object_centred},
-            {"per_trial", tr},
-            {"rate", static_cast<double>(k) / trials},
-            {"sim_seconds_total", sim},
-            {"sphere_steps_total", ss},
-            {"successes", k},
-            {"wilson95", {ci.low, ci.high}},
-            {"x", cond.x}};
+    j.erase("ball_mass_kg");
+    j["item_mass_kg"] = objectPreset(cond.config.object).mass;
+    j["object"] = cond.config.object;
   }
-  return {{"ball_mass_kg", cond.config.ball_mass},
-          {"balls", cond.config.balls},
-          {"dt_s", results[0].dt},
-          {"label", cond.label},
-          {"layout", toString(cond.config.layout)},
-          {"n", trials},
-          {"object_centred", cond.config.object_centred},
-          {"per_trial", tr},
-          {"rate", static_cast<double>(k) / trials},
-          {"sim_seconds_total", sim},
-          {"sphere_steps_total", ss},
-          {"successes", k},
-          {"wilson95", {ci.low, ci.high}},
-          {"x", cond.x}};
+  return j;
 }
 
-/// H2: one-sided Fisher tests pile- against object-centred for the light and the heavy balls
-/// (conditions ordered light pile, light object, heavy pile, heavy object by makeStudy).
-/// One-sided Fisher tests of each (pile-centred, object-centred) pair of conditions, labelled
-/// by `key`: `labels[m]` (H2: the ball mass; H2 with cylinders: the object).
+/// One-sided Fisher tests, pile- against object-centred, of each pair of conditions (makeStudy
+/// orders them pile, object per pair), labelled by `key`: `labels[m]` (H2: the ball mass, light
+/// then heavy; H2 with cylinders: the object).
 inline nlohmann::ordered_json fisherJson(const StudyTally& t, const char* key,
                                          const std::vector<const char*>& labels) {
   nlohmann::ordered_json f = nlohmann::ordered_json::array();

@@ -29,39 +29,9 @@
 #include "ece/planning/expand.hpp"
 #include "ece/planning/partition.hpp"
 #include "ece/planning/policy_graph.hpp"
+#include "ece/planning/progress.hpp"
 
 namespace ece::planning {
-
-/// A change of the verified P(π) during a solve: when (seconds since solve began), after how
-/// many iterations, and the new value. The anytime checkpoints of a campaign are read off these
-/// (docs/campaigns.md).
-struct ProgressPoint {
-  double seconds = 0.0;
-  std::int64_t iterations = 0;
-  double p_pi = 0.0;
-};
-using ProgressObserver = std::function<void(const ProgressPoint&)>;
-
-/// While one lives, the contingent solves of this thread that have no observer of their own
-/// report to `observer`. It reaches solvers built where no caller can set their settings (the
-/// compiled app::solveVariant); the innermost scope wins, and the previous one is restored.
-class ScopedProgressObserver {
- public:
-  explicit ScopedProgressObserver(const ProgressObserver* observer) : previous_(slot()) {
-    slot() = observer;
-  }
-  ~ScopedProgressObserver() { slot() = previous_; }
-  ScopedProgressObserver(const ScopedProgressObserver&) = delete;
-  ScopedProgressObserver& operator=(const ScopedProgressObserver&) = delete;
-  static const ProgressObserver* current() { return slot(); }
-
- private:
-  static const ProgressObserver*& slot() {
-    thread_local const ProgressObserver* observer = nullptr;
-    return observer;
-  }
-  const ProgressObserver* previous_;
-};
 
 struct ContingentSettings {
   double mahalanobis_epsilon = 2.0;  ///< ε_M (paper §5.2)
@@ -80,8 +50,8 @@ struct ContingentSettings {
   bool expand_by_mass = false;
   /// Called whenever the verified P(π) changes, in order, and once when the solve ends (with
   /// its result: time, iterations, P(π)).
-  /// Empty: the thread's ScopedProgressObserver, if any; none costs a pointer test per
-  /// iteration.
+  /// Empty (the default) costs a pointer test per iteration. app::SolveOptions::progress
+  /// reaches it for the compiled solvers.
   ProgressObserver observer;
 };
 

@@ -19,7 +19,7 @@ PlannerStatus ContingentSolver<T, E, P>::solve(PlannerTerminationCondition& ptc)
   verified_.clear();
   partition_settings_ = partition_.settings;
   graph_.clear(space_.sensor());
-  observer_ = settings_.observer ? &settings_.observer : ScopedProgressObserver::current();
+  observer_ = settings_.observer ? &settings_.observer : nullptr;
   reported_p_ = 0.0;
   if (const auto bad = space_.begin(ptc)) return space_.finish(*bad);
   auto b0 = space_.sampleInitialBelief(space_.settings().particles);
