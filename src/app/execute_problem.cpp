@@ -24,6 +24,7 @@ ExecutionReport executeInProblem(const scene::Problem& problem, const R& robot,
   PlanningProblem<typename R::Configuration> task;
   task.start = io::toConfiguration<R>(problem.start.mean, "/start/mean");
   task.sigma_init = io::toConfiguration<R>(problem.start.sigma_init, "/start/sigma_init");
+  task.start_distribution = startDistribution(problem);
   task.goal = io::toConfiguration<R>(problem.goal.configuration, "/goal/configuration");
   task.goal_tolerance = problem.goal.tolerance;
   const policy::SimulationContext<R, policy::AnyNoise<R::kDof>> ctx(
@@ -41,6 +42,7 @@ Json executionModelJson(const scene::Problem& p) {
   j["noise"] = p.noise == scene::NoiseKind::GainError ? "gain_error" : "paper";
   j["sigma_motion"] = planning::vectorJson(p.sigma_motion);
   j["sigma_init"] = planning::vectorJson(p.start.sigma_init);
+  if (p.start.uniform) j["start_distribution"] = "uniform";  // absent: the paper's normal
   return j;
 }
 
@@ -75,6 +77,13 @@ void applyExecutionModel(const Json& plan, scene::Problem& p) {
   };
   vec("sigma_motion", p.sigma_motion);
   vec("sigma_init", p.start.sigma_init);
+  if (m.contains("start_distribution")) {
+    const Json& d = m["start_distribution"];
+    if (d != "uniform" && d != "normal")
+      throw std::invalid_argument(
+          w + "/start_distribution: expected \"normal\" or \"uniform\", got " + detail::quoted(d));
+    p.start.uniform = d == "uniform";
+  }
 }
 
 /// Reject a plan that is not a solved plan of this problem; names the offending field.

@@ -72,6 +72,7 @@ TEST_CASE("a valid problem loads with its defaults", "[io]") {
   REQUIRE(p.params.gamma == scene::PlannerParams{}.gamma);
   REQUIRE(p.sensor == scene::SensorKind::Tactile);
   REQUIRE(p.noise == scene::NoiseKind::Paper);
+  REQUIRE_FALSE(p.start.uniform);  // the paper's truncated normal unless a file says otherwise
   REQUIRE(p.scene.obstacles().size() == 4);
   REQUIRE(std::holds_alternative<geometry::Capsule>(p.scene.obstacles()[2].shape));
   REQUIRE(std::get<geometry::Capsule>(p.scene.obstacles()[2].shape).half_length == 0.25);
@@ -84,6 +85,17 @@ TEST_CASE("a valid problem loads with its defaults", "[io]") {
   for (const auto& s : p.scene.surfaces()) names.push_back(s.name);
   REQUIRE(std::find(names.begin(), names.end(), "floor/+y") != names.end());
   REQUIRE(std::find(names.begin(), names.end(), "ground/plane") != names.end());
+}
+
+TEST_CASE("start.distribution selects the shape of b_0", "[io]") {
+  TempDir dir("distribution");
+  dir.write("scene.json", validScene().dump());
+  for (const char* d : {"uniform", "normal"}) {
+    json j = validProblem();
+    j["start"]["distribution"] = d;
+    const scene::Problem p = io::loadProblem(dir.write("problem.json", j.dump()));
+    CHECK(p.start.uniform == (std::string(d) == "uniform"));
+  }
 }
 
 TEST_CASE("explicit surfaces, degrees and limits", "[io]") {
@@ -194,6 +206,12 @@ TEST_CASE("each bad problem field is a LoadError naming pointer and value", "[io
        {"/robot/type", "\"ur5\"", "unknown robot type"}},
       {"unknown sensor", [](json& j) { j["sensor"] = "sonar"; }, {"/sensor", "\"sonar\""}},
       {"unknown noise", [](json& j) { j["noise"] = "pink"; }, {"/noise", "\"pink\""}},
+      {"unknown start distribution",
+       [](json& j) { j["start"]["distribution"] = "poisson"; },
+       {"/start/distribution", "\"poisson\"", "normal"}},
+      {"start distribution not a string",
+       [](json& j) { j["start"]["distribution"] = 3; },
+       {"/start/distribution", "expected a string"}},
       {"typo field",
        [](json& j) { j["planner"]["particels"] = 20; },
        {"/planner/particels", "unknown field"}},

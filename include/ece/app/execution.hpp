@@ -178,7 +178,7 @@ executeTrial(const Ctx& ctx, const S& sensor, const Policy& pol,
   const auto& robot = ctx.robot();
   auto b0 = belief::sampleInitialBelief(
       robot, task.start, task.sigma_init, 1, rng, [&](auto& p) { return ctx.detector().admit(p); },
-      start_attempts);
+      start_attempts, task.start_distribution);
   if (!b0) {
     out.result = TrialResult::InvalidStart;
     return out;

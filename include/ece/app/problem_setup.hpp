@@ -76,6 +76,12 @@ policy::AnyNoise<Dof> makeNoise(const scene::Problem& p, bool zero = false) {
   return {policy::PaperNoise<Dof>{sigma}};
 }
 
+/// The shape of a loaded problem's b_0.
+inline belief::StartDistribution startDistribution(const scene::Problem& p) {
+  return p.start.uniform ? belief::StartDistribution::Uniform
+                         : belief::StartDistribution::TruncatedNormal;
+}
+
 /// q0, σ_init, q_goal, ε_goal of a loaded problem, with a seed.
 template <class R>
 planning::PlanningProblem<typename R::Configuration> planningProblem(const scene::Problem& p,
@@ -83,6 +89,7 @@ planning::PlanningProblem<typename R::Configuration> planningProblem(const scene
   planning::PlanningProblem<typename R::Configuration> pp;
   pp.start = io::toConfiguration<R>(p.start.mean, "/start/mean");
   pp.sigma_init = io::toConfiguration<R>(p.start.sigma_init, "/start/sigma_init");
+  pp.start_distribution = startDistribution(p);
   pp.goal = io::toConfiguration<R>(p.goal.configuration, "/goal/configuration");
   pp.goal_tolerance = p.goal.tolerance;
   pp.seed = seed;

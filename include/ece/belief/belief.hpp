@@ -99,20 +99,22 @@ struct Belief {
   }
 };
 
-/// b_0: N particles from N(q0, σ_init) per joint truncated at 2σ (redraw the joint), whole
+/// b_0: N particles from N(q0, σ_init) per joint truncated at 2σ (redraw the joint; or uniform on
+/// ±2σ, `dist`), whole
 /// samples rejected while `valid(particle)` is false (it may fill the particle's contacts), at most
 /// `max_attempts` draws per particle (paper §3; original §2.2). Returns nullopt when a particle
 /// cannot be drawn ("invalid start").
 template <robot::Robot R, class ValidFn>
-std::optional<Belief<R>> sampleInitialBelief(const R& robot, const typename R::Configuration& q0,
-                                             const typename R::Configuration& sigma_init, int n,
-                                             Rng& rng, ValidFn&& valid, int max_attempts = 1000) {
+std::optional<Belief<R>> sampleInitialBelief(
+    const R& robot, const typename R::Configuration& q0,
+    const typename R::Configuration& sigma_init, int n, Rng& rng, ValidFn&& valid,
+    int max_attempts = 1000, StartDistribution dist = StartDistribution::TruncatedNormal) {
   Belief<R> b;
   b.particles.resize(static_cast<std::size_t>(n));
   for (auto& p : b.particles) {
     bool ok = false;
     for (int attempt = 0; attempt < max_attempts && !ok; ++attempt) {
-      for (int i = 0; i < R::kDof; ++i) p.q[i] = q0[i] + truncatedNormal(rng, sigma_init[i]);
+      for (int i = 0; i < R::kDof; ++i) p.q[i] = q0[i] + startOffset(rng, sigma_init[i], dist);
       p.contacts.clear();
       ok = valid(p);
     }

@@ -52,6 +52,18 @@ inline double truncatedNormal(Rng& rng, double sigma, double bound = 2.0) {
   }
 }
 
+/// How b_0 spreads each joint around q0 (paper §3: a normal truncated at 2σ). Uniform keeps the
+/// same support, ±2σ, for a quantity known only to lie within bounds ("the box is within ±6 cm"):
+/// its edges then carry as much mass as its middle.
+enum class StartDistribution { TruncatedNormal, Uniform };
+
+/// One joint's offset from q0 under `d`. σ = 0 draws nothing, so exact joints consume no numbers.
+inline double startOffset(Rng& rng, double sigma, StartDistribution d) {
+  if (d == StartDistribution::TruncatedNormal) return truncatedNormal(rng, sigma);
+  if (!(sigma > 0.0)) return 0.0;
+  return sigma * (4.0 * uniform01(rng) - 2.0);
+}
+
 /// Uniform integer in [0, n).
 inline int uniformIndex(Rng& rng, int n) {
   return std::uniform_int_distribution<int>(0, n - 1)(rng);

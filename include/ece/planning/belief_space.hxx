@@ -56,7 +56,7 @@ auto BeliefSpace<T>::sampleInitialBelief(int n) -> std::optional<Belief> {
   const auto& det = ctx_.detector();
   return belief::sampleInitialBelief(
       ctx_.robot(), problem_.start, problem_.sigma_init, n, rng_,
-      [&](auto& p) { return det.admit(p); }, settings_.start_attempts);
+      [&](auto& p) { return det.admit(p); }, settings_.start_attempts, problem_.start_distribution);
 }
 
 template <class T>

@@ -50,6 +50,8 @@ struct PlanningProblem {
   Configuration goal = Configuration::Zero();        ///< q_goal
   double goal_tolerance = 0.1;                       ///< ε_goal (tool position)
   std::uint64_t seed = 1;
+  /// b_0's shape on ±2σ_init (last, so aggregate initialisers of the fields above still work)
+  belief::StartDistribution start_distribution = belief::StartDistribution::TruncatedNormal;
 };
 
 }  // namespace ece::planning

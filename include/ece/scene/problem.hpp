@@ -39,6 +39,7 @@ struct RobotSpec {
 struct StartSpec {
   Eigen::VectorXd mean;        ///< q0
   Eigen::VectorXd sigma_init;  ///< per-joint σ of N(q0, σ_init), truncated at 2σ
+  bool uniform = false;        ///< "distribution": "uniform": b_0 uniform on q0 ± 2σ_init instead
 };
 
 struct GoalSpec {

@@ -126,10 +126,16 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
   p.scene = parseSceneField(root.child("scene"), file, p.name, limits, scenes);
 
   const Node start = root.child("start");
-  start.allowOnly({"mean", "sigma_init", "unit"});
+  start.allowOnly({"mean", "sigma_init", "distribution", "unit"});
   const double ks = angleScale(start, revolute);
   p.start.mean = start.child("mean").vector(dof) * ks;
   p.start.sigma_init = start.child("sigma_init").nonNegativeVector(dof, true) * ks;
+  if (auto d = start.optional("distribution")) {
+    const std::string v = d->string();
+    if (v != "normal" && v != "uniform")
+      d->failValue("unknown start distribution (expected \"normal\" or \"uniform\")");
+    p.start.uniform = v == "uniform";
+  }
 
   const Node goal = root.child("goal");
   goal.allowOnly({"configuration", "tolerance", "unit"});
