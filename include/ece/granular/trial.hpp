@@ -5,12 +5,13 @@
 //   ece::granular::TrialResult r = ece::granular::runTrial(c, seed);
 //   // r.roll_success, r.grasped, r.stop_reason ...
 //
-// Strategy (§7, Fig. "grasp strategy"): lower the hand to the table in front of the pile,
-// slide at 0.1 m/s along the approach direction (alpha = beta = 0, theta = 15 deg) until 30 cm
-// or a filtered opposing contact force of 17 N (or the finger tip reaching a wall), hold,
-// evaluate roll success (a centre of mass above the hand, off the table), then "close": rotate
-// the finger plate tip-up by theta + 45 deg about the knuckles in 0.5 s, lift 10 cm in 0.5 s,
-// hold 0.5 s; a ball still >= 5 cm above the table is grasped.
+// Strategy (§7, Fig. "grasp strategy"), an ECE sequence (strategy.hpp) the trial executes: by
+// default lower the hand to the table in front of the pile, slide at 0.1 m/s along the approach
+// direction (alpha = beta = 0, theta = 15 deg) until 30 cm or a filtered opposing contact force of
+// 17 N (or the finger tip reaching a wall), hold, evaluate roll success (a centre of mass above
+// the hand, off the table), then "close": rotate the finger plate tip-up by theta + 45 deg about
+// the knuckles in 0.5 s, lift 10 cm in 0.5 s, hold 0.5 s; a ball still >= 5 cm above the table
+// is grasped. `TrialConfig::sequence` replaces that sequence.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "ece/granular/clump_presets.hpp"
 #include "ece/granular/pile.hpp"
 #include "ece/granular/shovel.hpp"
+#include "ece/granular/strategy.hpp"
 #include "ece/granular/world.hpp"
 
 namespace ece::granular {
@@ -46,6 +48,8 @@ struct TrialConfig {
   ShovelGeometry shovel{};
   double speed = 0.1, slide = 0.30, force_limit = 17.0, start_gap = 0.06;
   double wall_stop = 0.003;  ///< finger tip this close to a wall counts as a contact-force stop
+  /// The ECE sequence to execute; empty: paperStrategy of the five parameters above.
+  Strategy sequence;
   bool keep_positions = false;
 };
 
@@ -64,6 +68,12 @@ struct TrialResult {
   double hand_yaw = 0.0, hand_width = 0.0;
   double frame_side = 0.0;
 };
+
+/// The sequence c runs: c.sequence, or the paper's from c's parameters when it is empty.
+inline Strategy trialStrategy(const TrialConfig& c) {
+  if (!c.sequence.steps.empty()) return c.sequence;
+  return paperStrategy(c.speed, c.slide, c.force_limit, c.start_gap, c.wall_stop);
+}
 
 /// Trial seed from the study seed, the condition and the trial index (splitmix64 mixing).
 inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t condition, std::uint64_t trial) {
@@ -89,7 +99,8 @@ struct SlideSample {
 };
 using SlideObserver = std::function<void(const SlideSample&)>;
 
-/// One trial: pile, lower, slide, push, hold, roll test, close, lift, hold, grasp test.
+/// One trial: pile, then the sequence (by default lower, slide, push, hold, roll test, close,
+/// lift, hold), grasp test. Throws std::invalid_argument when checkStrategy refuses it.
 /// `observe`, if set, is called after every slide and push step and must only read.
 ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed,
                                 const SlideObserver& observe = {});

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ece/core/config.hpp"
+#include "ece/granular/detail/strategy_run.hpp"
 #include "ece/granular/detail/trial_impl.hpp"
 #include "ece/granular/order.hpp"
 
@@ -161,58 +162,35 @@ inline std::vector<ItemState> dropItems(const OrderConfig& c, double extent, std
   return out;
 }
 
-/// One attempt of the §7 strategy on a settled bin: aim, lower, slide, hold, close, lift, hold.
-inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent,
-                             std::mt19937_64& rng, std::vector<Vec3>* path = nullptr) {
-  const TrialConfig& s = c.strategy;
-  // Pile-centred: the hand's centre line through the pile's mean y, tip start_gap in front.
+/// One attempt of the strategy's sequence on a settled bin (by default §7's: aim, lower, slide,
+/// hold, close, lift, hold).
+inline AttemptRecord attempt(const OrderConfig& c, const Strategy& seq, OrderWorld& ow,
+                             double extent, std::mt19937_64& rng,
+                             std::vector<Vec3>* path = nullptr) {
+  // Pile-centred: the hand's centre line through the pile's mean y, tip `gap` in front.
   double front = 0, ymean = 0;
   for (int i = 0; i < ow.count(); ++i) {
     front = std::max(front, ow.state(i).x.x() + extent);
     ymean += ow.state(i).x.y() / ow.count();
   }
+  const StrategyStep& lower = seq.steps.front();
   const double yaw = std::numbers::pi;  // fingers point to -x, toward the low wall
   const Vec3 d(-1, 0, 0);
   // (a normal distribution needs sigma > 0; sigma 0 draws nothing)
   const double error =
       c.aim_sigma > 0 ? std::normal_distribution<double>(0.0, c.aim_sigma)(rng) : 0.0;
-  Vec3 tip(std::min(front + s.start_gap, c.bin_x - 0.01), ymean + error, 0.0);
-  if (path) *path = {tip + Vec3(0, 0, 0.03), tip};
+  Vec3 tip(std::min(front + lower.gap, c.bin_x - 0.01), ymean + error, 0.0);
+  if (path) *path = {tip + Vec3(0, 0, lower.height), tip};
   ow.enableHand(true);
-  ow.steps(0.03 / s.speed, [&](double u) {
-    ow.hand.update(tip + Vec3(0, 0, 0.03 * (1 - u)), yaw, 0.0, Vec3(0, 0, -s.speed));
-  });
+  SequenceHooks hooks;
+  // the finger tip at the low wall
+  hooks.at_wall = [](const Vec3& tip_now, double wall) { return tip_now.x() < wall; };
+  if (path) hooks.waypoint = [&] { path->push_back(tip); };
+  hooks.fraction_ramps = true;
+  const SequenceOutcome o = runSequence(seq, ow.w, ow.hand, tip, yaw, d, hooks);
   AttemptRecord rec;
-  rec.stop_reason = "distance";
-  const double alpha = ow.w.dt() / (0.01 + ow.w.dt());
-  double travelled = 0, filt = 0;
-  while (travelled < s.slide) {
-    ow.hand.update(tip + d * travelled, yaw, 0.0, d * s.speed);
-    ow.w.step();
-    travelled += s.speed * ow.w.dt();
-    filt += alpha * (-ow.hand.contactForce().dot(d) - filt);
-    rec.peak_force = std::max(rec.peak_force, filt);
-    if (filt >= s.force_limit) {
-      rec.stop_reason = "force";
-      break;
-    }
-    if ((tip + d * travelled).x() < s.wall_stop) {  // finger tip at the low wall
-      rec.stop_reason = "wall";
-      break;
-    }
-  }
-  tip += d * travelled;
-  if (path) path->push_back(tip);
-  const double phi_end = detail::closedAngle(s);
-  ow.steps(0.3, [&](double) { ow.hand.update(tip, yaw, 0.0); });
-  ow.steps(0.5,
-           [&](double u) { ow.hand.update(tip, yaw, phi_end * u, Vec3::Zero(), phi_end / 0.5); });
-  ow.steps(0.5, [&](double u) {
-    ow.hand.update(tip + Vec3(0, 0, 0.1 * u), yaw, phi_end, Vec3(0, 0, 0.2));
-  });
-  tip += Vec3(0, 0, 0.1);
-  if (path) path->push_back(tip);
-  ow.steps(0.5, [&](double) { ow.hand.update(tip, yaw, phi_end); });
+  rec.stop_reason = o.stop_reason;
+  rec.peak_force = o.peak_force;
   return rec;
 }
 
@@ -220,6 +198,8 @@ inline AttemptRecord attempt(const OrderConfig& c, OrderWorld& ow, double extent
 
 ECE_INLINE OrderResult runOrder(const OrderConfig& c, std::uint64_t seed, bool pictures) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const Strategy seq = trialStrategy(c.strategy);
+  detail::checkedStrategy(seq);
   OrderResult res;
   res.seed = seed;
   const bool clumps = c.object.shape.radii.size() > 1;
@@ -245,7 +225,8 @@ ECE_INLINE OrderResult runOrder(const OrderConfig& c, std::uint64_t seed, bool p
     ow.settle(first ? 0.3 : 0.2, first ? 3.0 : 1.5);
     AttemptPicture pic;
     if (pictures) pic.before = ow.spheres();
-    AttemptRecord rec = detail::attempt(c, ow, extent, rng, pictures ? &pic.tip_path : nullptr);
+    AttemptRecord rec =
+        detail::attempt(c, seq, ow, extent, rng, pictures ? &pic.tip_path : nullptr);
     std::vector<detail::ItemState> next;
     std::vector<int> held;
     for (int i = 0; i < ow.count(); ++i)

@@ -1,5 +1,6 @@
-// ece/granular/detail/trial_impl.hpp — runTrial and its named phases (lower, slide, push, hold,
-// close, lift). Included by trial.hpp when header-only; compiled once in ece::core otherwise.
+// ece/granular/detail/trial_impl.hpp — runTrial: the pile, the hand's aim, the sequence
+// (detail/strategy_run.hpp), the roll and grasp tests. Included by trial.hpp when header-only;
+// compiled once in ece::core otherwise.
 #pragma once
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "ece/core/config.hpp"
 #include "ece/geometry/collision.hpp"
 #include "ece/geometry/shapes.hpp"
+#include "ece/granular/detail/strategy_run.hpp"
 #include "ece/granular/trial.hpp"
 
 namespace ece::granular {
@@ -106,9 +108,6 @@ struct TrialRun {
   Vec3 d = Vec3::UnitX(), l = Vec3::UnitY();  ///< approach direction and its left normal
   Vec3 tip = Vec3::Zero();                    ///< finger tip on the table
   double yaw = 0.0;
-  double travelled = 0.0;  ///< along d since the slide began
-  double filt = 0.0;       ///< low-passed opposing contact force
-  const SlideObserver* observe = nullptr;
 
   // Member order is construction order: materials, then scene bodies, then the hand's boxes.
   TrialRun(const TrialConfig& config, TrialResult& result)
@@ -171,8 +170,9 @@ inline void buildTrialPile(TrialRun& t, std::uint64_t seed) {
 }
 
 // Approach line through the frame centre (pile-centred) or through a perimeter ball at the
-// index-middle finger gap, i.e. W/4 left of the hand's centre line (object-centred, H2).
-inline void aimHand(TrialRun& t) {
+// index-middle finger gap, i.e. W/4 left of the hand's centre line (object-centred, H2); the
+// finger tip lands `gap` (the guarded move's) in front of the frame's former edge.
+inline void aimHand(TrialRun& t, double gap) {
   const TrialConfig& c = t.c;
   const PileScene& scene = t.scene;
   t.d = scene.approach;
@@ -195,25 +195,13 @@ inline void aimHand(TrialRun& t) {
     }
   }
   t.yaw = std::atan2(t.d.y(), t.d.x());
-  t.tip = scene.center + t.l * offset - t.d * (extent + c.start_gap);
+  t.tip = scene.center + t.l * offset - t.d * (extent + gap);
   t.enableHand(true);
 }
 
-// §7 strategy, step 1: lower the hand from 3 cm onto the table in front of the pile.
-inline void lower(TrialRun& t) {
-  const double h0 = 0.03;
-  const long n_lower = std::lround(h0 / t.c.speed / t.w.dt());
-  for (long k = 0; k < n_lower; ++k) {
-    t.hand.update(t.tip + Vec3(0, 0, h0 * (1.0 - static_cast<double>(k) / n_lower)), t.yaw, 0.0,
-                  Vec3(0, 0, -t.c.speed));
-    t.w.step();
-  }
-}
-
-/// Finger-tip corners within wall_stop of a wall: a rigid wall contact would exceed any force
+/// Finger-tip corners within `wall` of a wall: a rigid wall contact would exceed any force
 /// threshold, and kinematic-static contact is not simulated.
-inline bool nearWall(const TrialRun& t) {
-  const Vec3 front = t.tip + t.d * t.travelled;
+inline bool nearWall(const TrialRun& t, const Vec3& front, double wall) {
   const geometry::Sphere point{0.0};
   for (int wi : t.scene.walls) {
     const Body& b = t.w.body(wi);
@@ -223,60 +211,11 @@ inline bool nearWall(const TrialRun& t) {
     for (double side : {-0.5, 0.5}) {
       const geometry::Pose at(Eigen::Translation3d(front + t.l * (side * t.c.shovel.width)));
       geometry::DistanceResult dr;
-      if (geometry::distance(point, at, geometry::Box{b.half_extents}, box, {}, dr) < t.c.wall_stop)
+      if (geometry::distance(point, at, geometry::Box{b.half_extents}, box, {}, dr) < wall)
         return true;
     }
   }
   return false;
-}
-
-/// One slide step at c.speed along d; true (with res.stop_reason set) when the slide must stop:
-/// a 10 ms low-passed opposing contact force of force_limit, or a wall at the finger tip.
-inline bool slideStep(TrialRun& t) {
-  const double alpha = t.w.dt() / (0.01 + t.w.dt());
-  t.hand.update(t.tip + t.d * t.travelled, t.yaw, 0.0, t.d * t.c.speed);
-  t.w.step();
-  t.travelled += t.c.speed * t.w.dt();
-  if (t.observe)
-    (*t.observe)({t.w, t.scene, t.hand, t.tip + t.d * t.travelled, t.yaw, t.travelled});
-  t.filt += alpha * (-t.hand.contactForce().dot(t.d) - t.filt);
-  t.res.peak_force = std::max(t.res.peak_force, t.filt);
-  if (t.filt >= t.c.force_limit) {
-    t.res.stop_reason = "force";
-    return true;
-  }
-  if (nearWall(t)) {
-    t.res.stop_reason = "wall";
-    return true;
-  }
-  return false;
-}
-
-// §7 strategy, step 2: slide along the table at 0.1 m/s (alpha = beta = 0) over the start gap
-// up to where the frame's edge was. The stop tests of the push apply here already.
-inline bool slide(TrialRun& t) {
-  t.res.stop_reason = "distance";
-  const double gap = std::min(t.c.start_gap, t.c.slide);
-  while (t.travelled < gap)
-    if (slideStep(t)) return true;
-  return false;
-}
-
-// §7 strategy, step 2 continued: push on into the pile until 30 cm in all, a filtered opposing
-// contact force of 17 N, or the finger tip at a wall.
-inline void push(TrialRun& t, bool stopped) {
-  while (!stopped && t.travelled < t.c.slide) stopped = slideStep(t);
-  t.res.slide_distance = t.travelled;
-  t.tip += t.d * t.travelled;
-}
-
-// §7 strategy, holds: keep the hand still (closing angle phi) for T seconds.
-inline void hold(TrialRun& t, double T, double phi) {
-  const long n = std::lround(T / t.w.dt());
-  for (long k = 0; k < n; ++k) {
-    t.hand.update(t.tip, t.yaw, phi);
-    t.w.step();
-  }
 }
 
 // §7 roll success: some ball's centre of mass lies above the hand and off the table.
@@ -289,34 +228,6 @@ inline void evaluateRoll(TrialRun& t) {
   t.res.hand_tip = t.tip;
   t.res.hand_yaw = t.yaw;
   t.res.hand_width = t.c.shovel.width;
-}
-
-/// Final closing angle: the finger plate turns tip-up by theta + 45 deg.
-inline double closedAngle(const TrialConfig& c) {
-  return c.shovel.theta + 45.0 * std::numbers::pi / 180.0;
-}
-
-// §7 grasp, "closing the fingers": rotate the finger plate tip-up about the knuckles in 0.5 s.
-inline void close(TrialRun& t) {
-  const double phi_end = closedAngle(t.c), t_close = 0.5;
-  const long n_close = std::lround(t_close / t.w.dt());
-  for (long k = 0; k < n_close; ++k) {
-    t.hand.update(t.tip, t.yaw, phi_end * static_cast<double>(k) / n_close, Vec3::Zero(),
-                  phi_end / t_close);
-    t.w.step();
-  }
-}
-
-// §7 grasp: lift the closed hand 10 cm in 0.5 s.
-inline void lift(TrialRun& t) {
-  const double phi_end = closedAngle(t.c), lift = 0.10, v_lift = 0.2;
-  const long n_lift = std::lround(lift / v_lift / t.w.dt());
-  for (long k = 0; k < n_lift; ++k) {
-    t.hand.update(t.tip + Vec3(0, 0, lift * static_cast<double>(k) / n_lift), t.yaw, phi_end,
-                  Vec3(0, 0, v_lift));
-    t.w.step();
-  }
-  t.tip += Vec3(0, 0, lift);
 }
 
 // §7 grasp success: every ball still 5 cm above the table is held.
@@ -332,24 +243,27 @@ inline void evaluateGrasp(TrialRun& t) {
 ECE_INLINE TrialResult runTrial(const TrialConfig& c, std::uint64_t seed,
                                 const SlideObserver& observe) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const Strategy seq = trialStrategy(c);
+  detail::checkedStrategy(seq);
   TrialResult res;
   res.seed = seed;
   detail::TrialRun t(c, res);
   detail::buildTrialPile(t, seed);
-  detail::aimHand(t);
-  detail::lower(t);
+  detail::aimHand(t, seq.steps.front().gap);
+  detail::SequenceHooks hooks;
+  hooks.at_wall = [&](const Vec3& front, double wall) { return detail::nearWall(t, front, wall); };
   if (observe) {
-    t.observe = &observe;
-    t.w.recordContactForces(true);  // only for the observer; the stepping is unchanged
+    hooks.observe = [&](double travelled) {
+      observe({t.w, t.scene, t.hand, t.tip + t.d * travelled, t.yaw, travelled});
+    };
+    // only for the observer; the stepping is unchanged
+    hooks.slides = [&](bool begin) { t.w.recordContactForces(begin); };
   }
-  detail::push(t, detail::slide(t));
-  t.w.recordContactForces(false);
-  t.observe = nullptr;
-  detail::hold(t, 0.3, 0.0);
-  detail::evaluateRoll(t);
-  detail::close(t);
-  detail::lift(t);
-  detail::hold(t, 0.5, detail::closedAngle(c));
+  hooks.before_close = [&] { detail::evaluateRoll(t); };
+  const detail::SequenceOutcome o = detail::runSequence(seq, t.w, t.hand, t.tip, t.yaw, t.d, hooks);
+  res.stop_reason = o.stop_reason;
+  res.peak_force = o.peak_force;
+  res.slide_distance = o.travelled;
   detail::evaluateGrasp(t);
   res.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
