@@ -2,6 +2,7 @@
 //
 //   ece pile --hypothesis h1 --trials 50 --seed 1 --threads 2 --json --svg pile.svg --plot h1.svg
 //   ece pile data/piles/h2.json --trials 8        # a pile file (pile_file.hpp); flags override it
+//   ece pile data/piles/h3.json --strategy data/piles/strategy_force8.json   # another sequence
 //   ece pile --order data/orders/lime.json --orders 50 --threads 2   # bin picking (order.hpp)
 //   ece pile --order data/orders/lime.json --orders 1 --svg-dir pics  # order 1's attempts drawn
 //   ece pile --order-report ball.json lime.json --plot R.svg  # R per object from --json results
@@ -30,7 +31,7 @@
 namespace {
 
 struct PileArgs : ece::cli::PileSettings {
-  std::string file, order, svg_dir;
+  std::string file, order, svg_dir, strategy;
   std::vector<std::string> order_report;
   int orders = 50;
   int threads = 0;
@@ -49,6 +50,7 @@ void runForceField(const PileArgs& a, const CLI::App& sub) {
       throw std::invalid_argument(std::string("--force-field ") + a.force_field + ": " + opt +
                                   " belongs to another mode of ece pile");
   ece::granular::TrialConfig base = a.base;
+  if (!a.strategy.empty()) base.sequence = ece::cli::loadStrategyFile(a.strategy);
   base.rule = a.rule == "physical" ? ece::granular::CombineRule::Physical
                                    : ece::granular::CombineRule::PyBullet;
   base.kappa = a.kappa;
@@ -90,13 +92,15 @@ void run(const PileArgs& a) {
     const int threads = a.threads > 0
                             ? a.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    ece::cli::runOrders(a.order, a.orders, a.seed, threads, a.json, std::cout, a.svg_dir);
+    ece::cli::runOrders(a.order, a.orders, a.seed, threads, a.json, std::cout, a.svg_dir,
+                        a.strategy);
     return;
   }
   if (a.hypothesis.empty())
     throw std::invalid_argument(
         "give --hypothesis h1|h2|h2_cylinders|h3 or a pile FILE (data/piles/)");
   TrialConfig base = a.base;
+  if (!a.strategy.empty()) base.sequence = ece::cli::loadStrategyFile(a.strategy);
   base.rule = a.rule == "physical" ? CombineRule::Physical : CombineRule::PyBullet;
   base.kappa = a.kappa;
   ece::cli::checkOutputPath(a.plot);
@@ -152,6 +156,9 @@ const ece::cli::Register reg{
                       "with --order: draw order 1's attempts to DIR/order1_attempt<i>.svg");
       sub->add_option("--order-report", a->order_report,
                       "R table of `--order --json` result files; with --plot, the R chart (SVG)");
+      sub->add_option("--strategy", a->strategy,
+                      "strategy file (JSON ECE sequence, data/piles/strategy_paper.json): replaces "
+                      "the pile or order file's strategy");
       sub->add_option("--trials", a->trials, "trials per condition")->check(CLI::Range(1, 100000));
       sub->add_option("--seed", a->seed, "study seed (trial seeds derive from it)");
       sub->add_option("--threads", a->threads, "worker threads (0: all cores)")

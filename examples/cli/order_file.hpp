@@ -7,7 +7,8 @@
 // Keys (all optional except "object"): object (cylinder, apple, lime, tennis_ball), items (the
 // pile's state M), order (N), max_attempts, tilt_deg, hold_height, aim_sigma, dt (s; 0 = the
 // automatic rule), rule, bin {x, y,
-// wall_height}, strategy and shovel as in a pile file (pile_file.hpp). Read through the bounded
+// wall_height}, strategy (parameters or an ECE sequence, strategy_file.hpp) and shovel as in a
+// pile file (pile_file.hpp). Read through the bounded
 // reader; refusals name the file, the JSON pointer and the value.
 #pragma once
 

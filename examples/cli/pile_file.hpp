@@ -5,8 +5,9 @@
 //   ece::cli::PileSettings s = ece::cli::loadPileFile("data/piles/h2.json");  // LoadError
 //
 // A pile file holds the study ("hypothesis"), its run options and the trial parameters the
-// protocol fixes otherwise: the ball (radius, kappa), the strategy (speed, slide distance, force
-// threshold, start gap, wall stop) and the shovel (width, lengths, thickness, theta in degrees).
+// protocol fixes otherwise: the ball (radius, kappa), the strategy (its parameters: speed, slide
+// distance, force threshold, start gap, wall stop; or an ECE sequence, strategy_file.hpp) and the
+// shovel (width, lengths, thickness, theta in degrees).
 // It is read through the bounded reader (ece/io/json_file.hpp); every refusal names the file,
 // the JSON pointer and the value: unknown keys (typos), wrong types, NaN/inf (not JSON), values
 // outside physically meant ranges. Every key is optional except "hypothesis"; a missing key
@@ -22,6 +23,8 @@
 #include "ece/granular/trial.hpp"
 #include "ece/io/json_file.hpp"
 #include "ece/io/load_error.hpp"
+#include "pile_fields.hpp"
+#include "strategy_file.hpp"
 
 namespace ece::cli {
 
@@ -34,97 +37,6 @@ struct PileSettings {
   std::vector<int> balls{1, 5, 10, 14, 15};
   granular::TrialConfig base;  ///< radius, strategy and shovel (the rest is set per condition)
 };
-
-namespace detail {
-
-class PileFields {
- public:
-  explicit PileFields(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
-    throw io::LoadError(file_, ptr, what);
-  }
-  const nlohmann::ordered_json& object(const nlohmann::ordered_json& v, const std::string& ptr,
-                                       std::initializer_list<const char*> keys) const {
-    if (!v.is_object()) fail(ptr, "expected an object, got " + v.dump());
-    for (const auto& [k, _] : v.items()) {
-      bool known = false;
-      std::string list;
-      for (const char* key : keys) {
-        known = known || k == key;
-        list += std::string(list.empty() ? "" : ", ") + key;
-      }
-      if (!known) fail(ptr + "/" + k, "unknown field (expected one of: " + list + ")");
-    }
-    return v;
-  }
-  /// Reads v[key] into x when present; NaN cannot occur (not JSON), inf overflows the parser.
-  void number(const nlohmann::ordered_json& v, const std::string& ptr, const char* key, double lo,
-              double hi, double& x) const {
-    const auto it = v.find(key);
-    if (it == v.end()) return;
-    const std::string p = ptr + "/" + key;
-    if (!it->is_number()) fail(p, "expected a number, got " + it->dump());
-    const double y = it->get<double>();
-    if (!std::isfinite(y) || y < lo || y > hi)
-      fail(p, "expected a number in [" + nlohmann::json(lo).dump() + ", " +
-                  nlohmann::json(hi).dump() + "], got " + it->dump());
-    x = y;
-  }
-  std::int64_t integer(const nlohmann::ordered_json& v, const std::string& p, std::int64_t lo,
-                       std::int64_t hi) const {
-    const bool ok =
-        v.is_number_integer() &&
-        !(v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) &&
-        v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
-    if (!ok)
-      fail(p, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                  "], got " + v.dump());
-    return v.get<std::int64_t>();
-  }
-  std::string choice(const nlohmann::ordered_json& v, const std::string& p,
-                     std::initializer_list<const char*> allowed) const {
-    std::string list;
-    for (const char* a : allowed) {
-      if (v.is_string() && v.get<std::string>() == a) return a;
-      list += std::string(list.empty() ? "" : ", ") + a;
-    }
-    fail(p, "expected one of " + list + ", got " + v.dump());
-  }
-
- private:
-  std::string file_;
-};
-
-/// The "strategy" and "shovel" objects of a pile or order file, into c.
-inline void readStrategy(const PileFields& f, const nlohmann::ordered_json& doc,
-                         granular::TrialConfig& c) {
-  if (doc.contains("strategy")) {
-    const auto& v = f.object(doc["strategy"], "/strategy",
-                             {"speed", "slide", "force_limit", "start_gap", "wall_stop"});
-    f.number(v, "/strategy", "speed", 0.001, 2.0, c.speed);
-    f.number(v, "/strategy", "slide", 0.01, 2.0, c.slide);
-    f.number(v, "/strategy", "force_limit", 0.01, 1000.0, c.force_limit);
-    f.number(v, "/strategy", "start_gap", 0.0, 1.0, c.start_gap);
-    f.number(v, "/strategy", "wall_stop", 0.0, 0.1, c.wall_stop);
-  }
-  if (doc.contains("shovel")) {
-    const auto& v = f.object(
-        doc["shovel"], "/shovel",
-        {"width", "finger_length", "palm_length", "back_height", "thickness", "theta_deg"});
-    granular::ShovelGeometry& g = c.shovel;
-    f.number(v, "/shovel", "width", 0.01, 1.0, g.width);
-    f.number(v, "/shovel", "finger_length", 0.01, 1.0, g.finger_length);
-    f.number(v, "/shovel", "palm_length", 0.005, 1.0, g.palm_length);
-    f.number(v, "/shovel", "back_height", 0.005, 1.0, g.back_height);
-    f.number(v, "/shovel", "thickness", 0.001, 0.1, g.thickness);
-    double deg = g.theta * 180.0 / std::numbers::pi;
-    f.number(v, "/shovel", "theta_deg", 1.0, 80.0, deg);
-    if (v.contains("theta_deg")) g.theta = deg * std::numbers::pi / 180.0;
-  }
-}
-
-}  // namespace detail
 
 inline PileSettings loadPileFile(const std::string& path, const io::ReadLimits& limits = {}) {
   const nlohmann::ordered_json doc = io::readJsonFile(path, limits);

@@ -8,7 +8,8 @@
 // normal approximation mean +- 1.96 s / sqrt(K) (K >= 2). An order that is not complete after
 // max_attempts counts with R = max_attempts and is reported as incomplete. The paper's R
 // (§7 table, real robot) is printed beside ours. With `svg_dir`, order 1 also keeps its attempts
-// (the same result) and each is drawn to svg_dir/order1_attempt<i>.svg, before | after.
+// (the same result) and each is drawn to svg_dir/order1_attempt<i>.svg, before | after. A
+// `strategy` file (strategy_file.hpp) replaces the order file's strategy.
 #pragma once
 
 #include <atomic>
@@ -29,8 +30,10 @@
 namespace ece::cli {
 
 inline void runOrders(const std::string& file, int orders, std::uint64_t seed, int threads,
-                      bool json, std::ostream& os, const std::string& svg_dir = "") {
-  const granular::OrderConfig c = loadOrderFile(file);
+                      bool json, std::ostream& os, const std::string& svg_dir = "",
+                      const std::string& strategy = "") {
+  granular::OrderConfig c = loadOrderFile(file);
+  if (!strategy.empty()) c.strategy.sequence = loadStrategyFile(strategy);
   if (!svg_dir.empty() && !std::filesystem::is_directory(svg_dir))
     throw std::invalid_argument("--svg-dir " + svg_dir + ": not a directory");
   std::vector<granular::OrderResult> res(static_cast<std::size_t>(orders));
