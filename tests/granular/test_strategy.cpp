@@ -93,3 +93,94 @@ TEST_CASE("strategy: the paper's sequence gives the old code's bits", "[granular
   const OrderResult r = runOrder(o, 11);
   CHECK(orderHash(r) == 0x539d78f5988eccf4ull);
 }
+
+TEST_CASE("strategy: the paper's sequence written out equals the parameter form",
+          "[granular][strategy]") {
+  TrialConfig c = studyTrial("h1", 2);
+  c.sequence = paperStrategy(c.speed, c.slide, c.force_limit, c.start_gap, c.wall_stop);
+  CHECK(trialHash(runTrial(c, 1)) == 0x62e5168bbfebd9bfull);
+  // The slide's guards are the push's, and both count one odometer: pushing straight from the
+  // landing point (no separate slide) is the same motion, bit for bit.
+  c.sequence.steps.erase(c.sequence.steps.begin() + 1);
+  CHECK(trialHash(runTrial(c, 1)) == 0x62e5168bbfebd9bfull);
+}
+
+TEST_CASE("strategy: a guarded slide with a lower force limit stops earlier",
+          "[granular][strategy]") {
+  // 18 light balls beside a wall, pile-centred: this seed's push meets 17 N after 6.3 cm
+  TrialConfig c = makeStudy("h2").conditions[0].config;
+  const std::uint64_t seed = mixSeed(3, 0, 1);
+  const TrialResult paper = runTrial(c, seed);
+  REQUIRE(paper.stop_reason == "force");
+  CHECK(paper.peak_force >= 17.0);
+  Strategy low = trialStrategy(c);
+  for (StrategyStep& s : low.steps)
+    if (s.policy == StepPolicy::Slide || s.policy == StepPolicy::GuardedSlide) s.force = 8.0;
+  c.sequence = low;
+  const TrialResult r = runTrial(c, seed);
+  CHECK(r.stop_reason == "force");
+  CHECK(r.peak_force >= 8.0);
+  CHECK(r.peak_force < 17.0);
+  CHECK(r.slide_distance < paper.slide_distance);
+  CHECK(r.settle_2 == paper.settle_2);  // the same pile: the sequence starts after it settled
+}
+
+TEST_CASE("strategy: a shorter push ends at its travel; orders run the sequence too",
+          "[granular][strategy]") {
+  TrialConfig c = studyTrial("h3", 0);
+  Strategy s = trialStrategy(c);
+  s.steps[1].travel = s.steps[2].travel = 0.02;  // the hand stops short of the pile
+  c.sequence = s;
+  const TrialResult r = runTrial(c, 3);
+  CHECK(r.stop_reason == "distance");
+  CHECK(r.slide_distance >= 0.02);
+  CHECK(r.slide_distance < 0.02 + 2 * c.speed * r.dt);
+  CHECK(r.grasped == 0);
+  OrderConfig o;
+  o.aim_sigma = 0.0;
+  o.max_attempts = 2;
+  o.strategy.sequence = s;
+  const OrderResult a = runOrder(o, 5);
+  CHECK(a.attempts == 2);
+  for (const AttemptRecord& rec : a.log) CHECK(rec.held == 0);
+}
+
+TEST_CASE("strategy: a sequence that cannot run is refused with its step and field",
+          "[granular][strategy]") {
+  const Strategy paper = paperStrategy(0.1, 0.3, 17.0, 0.06, 0.003);
+  CHECK_FALSE(checkStrategy(paper));
+  auto refused = [](const Strategy& s, int step, const std::string& field) {
+    const auto e = checkStrategy(s);
+    REQUIRE(e);
+    CHECK(e->step == step);
+    CHECK(e->field == field);
+  };
+  refused(Strategy{}, -1, "");
+  Strategy s = paper;
+  s.steps[2].force = NAN;  // a guarded slide without its contact event
+  refused(s, 2, "stop/force");
+  s = paper;
+  s.steps[1].speed = -0.1;
+  refused(s, 1, "speed");
+  s = paper;
+  s.steps.erase(s.steps.begin() + 4);  // no close: no grasp
+  refused(s, -1, "");
+  s = paper;
+  s.steps.erase(s.steps.begin() + 5);  // a close but no lift after it
+  refused(s, -1, "");
+  s = paper;
+  s.steps.erase(s.steps.begin());  // starts by sliding, not in free space
+  refused(s, 0, "policy");
+  s = paper;
+  s.steps[2].travel = 0.03;  // ends before the slide before it
+  refused(s, 2, "stop/travel");
+  s = paper;
+  s.steps[2].to = Manifold::Free;
+  refused(s, 2, "to");
+  s = paper;
+  std::swap(s.steps[2], s.steps[3]);  // a slide after a grasp action
+  refused(s, 3, "policy");
+  TrialConfig c;
+  c.sequence.steps = {paper.steps[0]};
+  CHECK_THROWS_WITH(runTrial(c, 1), Catch::Contains("strategy") && Catch::Contains("slide"));
+}

@@ -32,7 +32,7 @@ struct SequenceOutcome {
   double travelled = 0.0, peak_force = 0.0;
 };
 
-/// The sequence's first step must be checked already (checkStrategy); throws otherwise.
+/// s itself when checkStrategy accepts it; throws std::invalid_argument naming step and field.
 inline const Strategy& checkedStrategy(const Strategy& s) {
   if (const auto e = checkStrategy(s))
     throw std::invalid_argument("strategy" +
@@ -41,28 +41,13 @@ inline const Strategy& checkedStrategy(const Strategy& s) {
   return s;
 }
 
-/// Runs s with the hand's finger tip at `tip` (on the table, start gap in front of the pile),
-/// heading `yaw` along `d`. `tip` ends where the hand ends.
-inline SequenceOutcome runSequence(const Strategy& s, World& w, Shovel& hand, Vec3& tip, double yaw,
-                                   const Vec3& d, const SequenceHooks& hooks) {
-  SequenceOutcome out;
+/// §7 step 2, slide on the table and guarded slide into the pile (steps [i, end) while they
+/// slide): one odometer from the first slide on, a 10 ms low-passed opposing contact force; a
+/// force or wall event ends the run. Returns the index of the first step after the slides.
+inline std::size_t slideRun(const Strategy& s, std::size_t i, World& w, Shovel& hand,
+                            const Vec3& tip, double yaw, const Vec3& d, const SequenceHooks& hooks,
+                            SequenceOutcome& out) {
   const double dt = w.dt();
-  double phi = 0.0;  // finger angle: 0 open until the close
-  std::size_t i = 0;
-  // §7 step 1, a guarded move from free space onto the table face: the kinematic hand reaches
-  // the table after `height`, where its contact is.
-  {
-    const StrategyStep& t = s.steps[i++];
-    const long n = std::lround(t.height / t.speed / dt);
-    for (long k = 0; k < n; ++k) {
-      hand.update(tip + Vec3(0, 0, t.height * (1.0 - static_cast<double>(k) / n)), yaw, 0.0,
-                  Vec3(0, 0, -t.speed));
-      w.step();
-    }
-  }
-  // §7 step 2, slide on the table and guarded slide into the pile: one odometer from the first
-  // slide on, a 10 ms low-passed opposing contact force; a force or wall event ends the run.
-  if (hooks.slides) hooks.slides(true);
   const double alpha = dt / (0.01 + dt);
   double filt = 0.0;
   bool stopped = false;
@@ -87,11 +72,14 @@ inline SequenceOutcome runSequence(const Strategy& s, World& w, Shovel& hand, Ve
       }
     }
   }
-  if (hooks.slides) hooks.slides(false);
-  tip += d * out.travelled;
-  if (hooks.waypoint) hooks.waypoint();
-  // The grasp actions.
-  bool judged = false;
+  return i;
+}
+
+/// The grasp actions hold, close and lift (steps [i, end)); `tip` ends lifted.
+inline void graspActions(const Strategy& s, std::size_t i, World& w, Shovel& hand, Vec3& tip,
+                         double yaw, const SequenceHooks& hooks) {
+  const double dt = w.dt();
+  double phi = 0.0;  // finger angle: 0 open until the close
   for (; i < s.steps.size(); ++i) {
     const StrategyStep& t = s.steps[i];
     if (t.policy == StepPolicy::Hold) {
@@ -102,8 +90,7 @@ inline SequenceOutcome runSequence(const Strategy& s, World& w, Shovel& hand, Ve
       }
     } else if (t.policy == StepPolicy::Close) {
       // §7 grasp, "closing the fingers": the finger plate turns tip-up about the knuckles.
-      if (!judged && hooks.before_close) hooks.before_close();
-      judged = true;
+      if (hooks.before_close) hooks.before_close();
       const double phi_end = hand.geometry().theta + t.turn;
       const long n = std::lround(t.time / dt);
       for (long k = 0; k < n; ++k) {
@@ -127,6 +114,29 @@ inline SequenceOutcome runSequence(const Strategy& s, World& w, Shovel& hand, Ve
       if (hooks.waypoint) hooks.waypoint();
     }
   }
+}
+
+/// Runs s (checked: checkStrategy) with the hand's finger tip at `tip` (on the table, the
+/// guarded move's gap in front of the pile), heading `yaw` along `d`. `tip` ends where the hand
+/// ends.
+inline SequenceOutcome runSequence(const Strategy& s, World& w, Shovel& hand, Vec3& tip, double yaw,
+                                   const Vec3& d, const SequenceHooks& hooks) {
+  SequenceOutcome out;
+  // §7 step 1, a guarded move from free space onto the table face: the kinematic hand reaches
+  // the table after `height`, where its contact is.
+  const StrategyStep& t = s.steps.front();
+  const long n = std::lround(t.height / t.speed / w.dt());
+  for (long k = 0; k < n; ++k) {
+    hand.update(tip + Vec3(0, 0, t.height * (1.0 - static_cast<double>(k) / n)), yaw, 0.0,
+                Vec3(0, 0, -t.speed));
+    w.step();
+  }
+  if (hooks.slides) hooks.slides(true);
+  const std::size_t next = slideRun(s, 1, w, hand, tip, yaw, d, hooks, out);
+  if (hooks.slides) hooks.slides(false);
+  tip += d * out.travelled;
+  if (hooks.waypoint) hooks.waypoint();
+  graspActions(s, next, w, hand, tip, yaw, hooks);
   return out;
 }
 
