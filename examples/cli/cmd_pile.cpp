@@ -2,7 +2,7 @@
 //
 //   ece pile --hypothesis h1 --trials 50 --seed 1 --threads 2 --json --svg pile.svg --plot h1.svg
 //   ece pile data/piles/h2.json --trials 8        # a pile file (pile_file.hpp); flags override it
-//   ece pile data/piles/h3.json --strategy data/piles/strategy_force8.json   # another sequence
+//   ece pile data/piles/h3.json --strategy data/piles/strategy_low_force.json   # another sequence
 //   ece pile --order data/orders/lime.json --orders 50 --threads 2   # bin picking (order.hpp)
 //   ece pile --order data/orders/lime.json --orders 1 --svg-dir pics  # order 1's attempts drawn
 //   ece pile --order-report ball.json lime.json --plot R.svg  # R per object from --json results

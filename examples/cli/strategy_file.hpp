@@ -145,13 +145,19 @@ inline granular::Strategy readSequence(const PileFields& f, const nlohmann::orde
   for (std::size_t i = 0; i < v.size(); ++i)
     s.steps.push_back(readStep(f, v[i], p + "/" + std::to_string(i)));
   if (const auto e = granular::checkStrategy(s)) {
+    // a step's field is shown as written; the whole sequence by its policies
+    std::string got;
+    for (const granular::StrategyStep& t : s.steps)
+      got += std::string(got.empty() ? "" : ", ") + granular::toString(t.policy);
     const std::string at =
         e->step < 0 ? p
                     : p + "/" + std::to_string(e->step) + (e->field.empty() ? "" : "/" + e->field);
     const nlohmann::ordered_json::json_pointer jp(at);
-    f.fail(at, e->what + (e->step >= 0 && doc.contains(jp) ? ", got " + doc[jp].dump()
-                          : e->step < 0                    ? ", got " + v.dump()
-                                                           : ""));
+    if (e->step < 0)
+      got = got.empty() ? "[]" : "[" + got + "]";
+    else
+      got = doc.contains(jp) ? doc[jp].dump() : "";
+    f.fail(at, e->what + (got.empty() ? "" : ", got " + got));
   }
   return s;
 }
@@ -164,8 +170,11 @@ inline void readStrategy(const PileFields& f, const nlohmann::ordered_json& doc,
         f.object(doc["strategy"], "/strategy",
                  {"speed", "slide", "force_limit", "start_gap", "wall_stop", "sequence"});
     if (v.contains("sequence")) {
-      if (v.size() > 1)
-        f.fail("/strategy", "give either the parameters or a sequence, got " + v.dump());
+      if (v.size() > 1) {
+        std::string keys;
+        for (const auto& [k, _] : v.items()) keys += std::string(keys.empty() ? "" : ", ") + k;
+        f.fail("/strategy", "give either the parameters or a sequence, got " + keys);
+      }
       c.sequence = readSequence(f, doc, v["sequence"], "/strategy/sequence");
     }
     f.number(v, "/strategy", "speed", 0.001, 2.0, c.speed);

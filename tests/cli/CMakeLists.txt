@@ -165,6 +165,17 @@ ece_cli_expect(pile_nan 2 "pile_nan.json: malformed JSON" pile ${B}/pile_nan.jso
 ece_cli_expect(pile_bad_hypothesis 2 "pile_bad_hypothesis.json: /hypothesis: expected one of h1, h2, h2_cylinders, h3, got \"h4\"" pile ${B}/pile_bad_hypothesis.json)
 ece_cli_expect(pile_bad_balls 2 "pile_bad_balls.json: /balls/1: expected an integer in \\[1, 400\\], got 0" pile ${B}/pile_bad_balls.json)
 ece_cli_expect(pile_string_trials 2 "pile_string_trials.json: /trials: expected an integer in \\[1, 100000\\], got \"50\"" pile ${B}/pile_string_trials.json)
+# The strategy as an ECE sequence (examples/cli/strategy_file.hpp): the step, field and value.
+ece_cli_expect(pile_strategy_unknown_policy 2 "pile_strategy_unknown_policy.json: /strategy/sequence/1/policy: expected one of guarded_move, slide, guarded_slide, hold, close, lift, got \"shake\"" pile ${B}/pile_strategy_unknown_policy.json)
+ece_cli_expect(pile_strategy_missing_stop 2 "pile_strategy_missing_stop.json: /strategy/sequence/2/stop: missing stop condition \\(a guarded_slide ends on: force and travel" pile ${B}/pile_strategy_missing_stop.json)
+ece_cli_expect(pile_strategy_negative_speed 2 "pile_strategy_negative_speed.json: /strategy/sequence/1/speed: expected a number in \\[0.001, 2.0\\], got -0.1" pile ${B}/pile_strategy_negative_speed.json)
+ece_cli_expect(pile_strategy_empty 2 "pile_strategy_empty.json: /strategy/sequence: an empty sequence, got \\[\\]" pile ${B}/pile_strategy_empty.json)
+ece_cli_expect(pile_strategy_no_grasp 2 "pile_strategy_no_grasp.json: /strategy/sequence: a sequence without a grasp \\(a close and a lift after it\\), got \\[guarded_move, slide, guarded_slide, hold, lift, hold\\]" pile ${B}/pile_strategy_no_grasp.json)
+ece_cli_expect(pile_strategy_nan 2 "pile_strategy_nan.json: malformed JSON at line 33" pile ${B}/pile_strategy_nan.json)
+ece_cli_expect(pile_strategy_mixed 2 "pile_strategy_mixed.json: /strategy: give either the parameters or a sequence, got speed, sequence" pile ${B}/pile_strategy_mixed.json)
+ece_cli_expect(strategy_missing_force 2 "strategy_missing_force.json: /sequence/2/stop/force: missing \\(the contact-force event, N\\)" pile --hypothesis h1 --strategy ${B}/strategy_missing_force.json)
+ece_cli_expect(strategy_missing_file 2 "/nonexistent_strategy.json: cannot open" pile --hypothesis h1 --strategy /nonexistent_strategy.json)
+ece_cli_expect(order_strategy_no_lowering 2 "order_strategy_no_lowering.json: /strategy/sequence/0/policy: the sequence starts in free space: its first step is a guarded_move onto the table, got \"slide\"" pile --order ${B}/order_strategy_no_lowering.json --orders 1)
 ece_cli_expect(pile_missing_file 2 "/nonexistent_pile.json: cannot open" pile /nonexistent_pile.json)
 ece_cli_expect(pile_no_hypothesis 2 "give --hypothesis h1\\|h2\\|h2_cylinders\\|h3 or a pile FILE" pile --trials 1)
 add_test(NAME cli:pile_file_same_as_flags

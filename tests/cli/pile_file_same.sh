@@ -24,4 +24,23 @@ cmp -s file_seed.json file_seed1.json && fail "--seed 5 gave the seed-1 result"
 sed 's/"slide": 0.3/"slide": 0.02/' "$piles/h2.json" > short_slide.json
 run short_slide.json --trials 1 --only 0 > short.json || fail "short slide run"
 cmp -s short.json file_h2.json && fail "the file's strategy/slide did not reach the trial"
+# The strategy as data (strategy_file.hpp): h1.json and h3.json above carry the paper's sequence
+# written out; a strategy file gives the parameter form's bytes, for a study and for an order.
+run "$piles/h2.json" --strategy "$piles/strategy_paper.json" --trials 1 --only 0 > strat_h2.json ||
+  fail "strategy file run"
+cmp -s strat_h2.json file_h2.json || fail "strategy_paper.json differs from the parameter form"
+orders=$piles/../orders
+"$ece" pile --order "$orders/tennis_ball.json" --orders 1 --threads 1 --json 2>/dev/null |
+  grep -v wall_seconds > order_params.json || fail "order run"
+"$ece" pile --order "$orders/tennis_ball.json" --orders 1 --threads 1 --json \
+  --strategy "$piles/strategy_paper.json" 2>/dev/null | grep -v wall_seconds > order_seq.json ||
+  fail "order run with a strategy file"
+cmp -s order_params.json order_seq.json || fail "an order's sequence differs from its parameters"
+# A variant changes what it should: trial 1 of h2's first condition (seed 3) meets 17 N after
+# 6.3 cm; the push of strategy_low_force.json stops at its lower force, earlier.
+run --hypothesis h2 --trials 2 --only 0 --seed 3 > paper_force.json || fail "paper force run"
+run --hypothesis h2 --trials 2 --only 0 --seed 3 --strategy "$piles/strategy_low_force.json" \
+  > low_force.json || fail "low-force run"
+cmp -s paper_force.json low_force.json && fail "the low-force sequence changed nothing"
+grep -q '"stop": "force"' low_force.json || fail "the low-force push did not stop on force"
 echo "PASS: pile_file_same"

@@ -162,8 +162,7 @@ inline std::optional<StrategyError> checkStrategy(const Strategy& s) {
     if ((i == 0) != (t.policy == P::GuardedMove))
       return bad(i, "policy",
                  i == 0 ? "the sequence starts in free space: its first step is a guarded_move "
-                          "onto the table, not " +
-                              std::string(toString(t.policy))
+                          "onto the table"
                         : "only the first step is a guarded_move (the hand enters the table once)");
     if (moving && slides != i - 1)
       return bad(i, "policy", "slides follow the guarded_move directly, before the grasp actions");
