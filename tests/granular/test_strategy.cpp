@@ -125,7 +125,7 @@ TEST_CASE("strategy: a guarded slide with a lower force limit stops earlier",
   CHECK(r.settle_2 == paper.settle_2);  // the same pile: the sequence starts after it settled
 }
 
-TEST_CASE("strategy: a shorter push ends at its travel; orders run the sequence too",
+TEST_CASE("strategy: a shorter push ends at its travel, and orders run the sequence too",
           "[granular][strategy]") {
   TrialConfig c = studyTrial("h3", 0);
   Strategy s = trialStrategy(c);
