@@ -10,10 +10,11 @@
 // hand moving along the floor moves along the tilted bin floor. At the start `items` objects are
 // dropped (seeded positions and orientations) near the low wall and settle against it. Each
 // attempt: a new world holding the items left in the bin with their state (velocities and
-// orientations kept; contact history starts afresh), settling, then the strategy of trial.hpp —
-// lower onto the floor start_gap in front of the pile, slide toward the low wall (a 10 ms
-// low-passed opposing force of force_limit, the finger tip within wall_stop of the wall, or slide
-// metres stop it), hold 0.3 s, close the fingers in 0.5 s, lift 10 cm, hold 0.5 s. The aim gets a
+// orientations kept; contact history starts afresh), settling, then the strategy's ECE sequence
+// (strategy.hpp; by default §7's, as in trial.hpp) — lower onto the floor start_gap in front of
+// the pile, slide toward the low wall (a 10 ms low-passed opposing force of force_limit, the
+// finger tip within wall_stop of the wall, or slide metres stop it), hold 0.3 s, close the fingers
+// in 0.5 s, lift 10 cm, hold 0.5 s. The aim gets a
 // lateral N(0, aim_sigma) error per attempt; all draws of an order come from one generator seeded
 // by the order's seed. Held: an item whose lowest point is hold_height above the floor. If the held
 // items fit into the order they are placed (removed), otherwise they are dropped back: the next
@@ -42,7 +43,9 @@ struct OrderConfig {
   /// Lateral aim error of each attempt, N(0, aim_sigma) [m]: without it a miss leaves the bin
   /// unchanged and every later attempt repeats it exactly (a robot's placement is not exact).
   double aim_sigma = 0.01;
-  TrialConfig strategy;  ///< speed, slide, force_limit, start_gap, wall_stop, shovel, rule, dt
+  /// The sequence (strategy.sequence, or the paper's from speed, slide, force_limit, start_gap,
+  /// wall_stop), shovel, rule, dt. The wall a slide may stop at is the low wall.
+  TrialConfig strategy;
 };
 
 struct AttemptRecord {
