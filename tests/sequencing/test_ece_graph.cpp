@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "cartesian_ball.hpp"
 #include "ece/policy/context.hpp"
 #include "ece/policy/noise.hpp"
 #include "ece/scene/surfaces.hpp"
@@ -18,58 +19,9 @@ using namespace ece;
 using geometry::Vec3;
 using sequencing::EdgePolicy;
 using sequencing::NodeKind;
+using test::CartesianBall;
 
 namespace {
-
-/// A ball of radius 0.02 on three prismatic joints (x, y, z): the simplest point-like sensor.
-class CartesianBall {
- public:
-  static constexpr int kDof = 3;
-  static constexpr bool kPlanar = false;
-  using Configuration = Eigen::Vector3d;
-  using Jacobian = Eigen::Matrix<double, 6, 3>;
-  CartesianBall() {
-    robot::Body b;
-    b.name = "ball";
-    b.link = 0;
-    b.shape = geometry::Sphere{0.02};
-    b.is_sensor = true;
-    bodies_.push_back(b);
-  }
-  const std::string& name() const { return name_; }
-  Configuration lowerLimits() const { return Configuration::Constant(-1.0); }
-  Configuration upperLimits() const { return Configuration::Constant(1.0); }
-  int linkCount() const { return 1; }
-  int toolLink() const { return 0; }
-  std::span<const robot::Body> bodies() const { return bodies_; }
-  const robot::SelfCollisionPairs& selfCollisionPairs() const { return pairs_; }
-  /// Each prismatic joint moves the ball by exactly its own travel.
-  std::span<const double> motionBounds() const { return bounds_; }
-  std::optional<Configuration> configurationAtTool(const Vec3& p) const { return p; }
-  geometry::Pose toolPose(const Configuration& q) const {
-    geometry::Pose X = geometry::Pose::Identity();
-    X.translation() = q;
-    return X;
-  }
-  void linkPoses(const Configuration& q, std::span<geometry::Pose> out) const {
-    out[0] = toolPose(q);
-  }
-  void bodyPoses(const Configuration& q, std::span<geometry::Pose> out) const {
-    out[0] = toolPose(q);
-  }
-  Jacobian jacobian(const Configuration&, int, const Vec3&) const {
-    Jacobian J = Jacobian::Zero();
-    J.topRows<3>().setIdentity();
-    return J;
-  }
-
- private:
-  std::string name_ = "cartesian_ball";
-  std::vector<robot::Body> bodies_;
-  robot::SelfCollisionPairs pairs_;
-  std::array<double, 3> bounds_{1.0, 1.0, 1.0};
-};
-static_assert(robot::Robot<CartesianBall>);
 
 /// A 1 × 1 × 0.2 table (top at z 0.2) with a 0.2 cube on it, centred; surfaces: the table's top
 /// and the cube's five faces that are not on the table.
@@ -146,8 +98,8 @@ TEST_CASE("box on a table: nodes touch their manifolds, transitions as §3.1", "
     const auto& a = g.nodes[static_cast<std::size_t>(e.from)];
     const auto& b = g.nodes[static_cast<std::size_t>(e.to)];
     CHECK(e.cost >= e.length);
-    if (e.policy == EdgePolicy::GuardedMove) {
-      CHECK(a.kind == NodeKind::Start);
+    if (e.policy == EdgePolicy::GuardedMove) {  // from the start, or off a manifold
+      CHECK((a.kind == NodeKind::Start) != e.leavesManifold());
       CHECK(b.kind == NodeKind::Face);
     }
     if (e.policy == EdgePolicy::GuardedSlide) {

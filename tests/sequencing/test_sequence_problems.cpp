@@ -32,13 +32,29 @@ TEST_CASE("wam_wall: guarded move onto the recess floor, slide to the goal", "[s
 }
 
 TEST_CASE("the same problem gives the same plan bytes", "[sequencing][data]") {
-  const auto p = bundled("gripper_pomdp");
-  CHECK(ece::app::sequenceProblem(p, {}).plan_json.dump() ==
-        ece::app::sequenceProblem(p, {}).plan_json.dump());
+  for (const char* name : {"gripper_pomdp", "gripper_maze", "wam_wall"}) {
+    INFO(name);
+    const auto p = bundled(name);
+    const auto a = ece::app::sequenceProblem(p, {}), b = ece::app::sequenceProblem(p, {});
+    CHECK(a.plan_json.dump() == b.plan_json.dump());
+    CHECK(a.graph_json.dump() == b.graph_json.dump());  // the free-space edges included
+  }
 }
 
-TEST_CASE("gripper_maze: no sequence of straight connects and contact motions",
+TEST_CASE("wam_wall: free-space edges join faces, Π still lands on the recess floor directly",
           "[sequencing][data]") {
+  const auto r = ece::app::sequenceProblem(bundled("wam_wall"), {});
+  int transfers = 0;
+  for (const auto& e : r.graph.edges) transfers += e.leavesManifold() ? 1 : 0;
+  CHECK(transfers > 0);
+  // Every edge of Π is a guarded move from the start or a slide: no transfer is cheaper.
+  for (int e : r.pi.edges) CHECK_FALSE(r.graph.edges[static_cast<std::size_t>(e)].leavesManifold());
+}
+
+TEST_CASE("gripper_maze: no sequence even with free-space edges between manifolds",
+          "[sequencing][data]") {
+  // One node per (region, sensor), placed nearest the goal: no node of the top corridor sees
+  // one of the middle corridor along a straight joint line (docs/sequencing.md).
   const auto r = ece::app::sequenceProblem(bundled("gripper_maze"), {});
   CHECK_FALSE(r.pi.found);
   CHECK(r.plan_json["status"] == "TIMEOUT");

@@ -18,6 +18,11 @@
 //   Start → face   connect to the approach, guarded move along −n   u = σ·L·(D − 1)
 //                  (only when 2·s_0/√D + σ·L, the belief's spread along the face, fits within
 //                  the node's distance from the region's border: every particle lands on it)
+//   face/edge → face  retreat along the source's normal, connect      u = σ·L·(D − 1)
+//                  to the target's approach, guarded move (only when the source's least spread,
+//                  kept in the directions both manifolds leave free, plus σ·L fits within the
+//                  target's depth; the retreat is the shortest standoff from which the
+//                  connect's joint line is clear: detail/transfer_edges.hxx)
 //   face → edge    guarded slide on the face into the edge          u = σ·L·max(D − 2, 0)
 //   v → Goal       connect                                          u = σ·L·D + s_0·free(v)
 //   Start → Goal   connect                                          u = σ·L·D + s_0·D
@@ -28,7 +33,8 @@
 // contact outside those of their ends); guarded moves and slides are checked when Π is simulated
 // nominally (sequence_plan.hpp), which disables an edge that does not end where it should.
 // The library's slides stop at any change of contact state, so leaving a contact they start in
-// (an edge node back onto one of its faces) is not an edge here.
+// (an edge node back onto one of its faces) is not an edge here. A node's spread (Node::spread)
+// is the least any path of the graph reaches it with, not the spread along Π.
 #pragma once
 
 #include <vector>

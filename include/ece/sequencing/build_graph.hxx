@@ -21,6 +21,7 @@ EceGraph buildEceGraph(const Ctx& ctx, const SequencingTask<typename Ctx::Robot>
     for (int s : b.sensors) b.addFaceNode(r, s);
   b.addEdgeNodes();
   b.addFreeEdges();
+  b.addTransferEdges();
   return std::move(b.g);
 }
 

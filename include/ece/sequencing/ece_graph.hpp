@@ -9,11 +9,12 @@
 // A node Υ is one sensor body touching one contact manifold (a face region), or touching two
 // that meet in a concave edge; `Start` is free space at the start belief and `Goal` the goal
 // configuration. An edge Υ → Υ' exists when the manifolds intersect and the contact normal
-// changes (§3.1): a guarded move from free space onto a face, a guarded slide along a face into
-// the edge it shares with another, a guarded slide along a face from one of its edges to another,
-// a slide out of an edge back onto a face, and a connect to the goal. Every edge carries its
-// length (m of sensor motion) and an uncertainty term u (m): the spread the motion leaves in the
-// directions no contact has collapsed, cost = length + λ·u (build_graph.hpp states the model).
+// changes (§3.1): a guarded move from free space onto a face (from the start, or after leaving a
+// face or edge node by a retreat along its normal and a connect through free space), a guarded
+// slide along a face into the edge it shares with another, and a slide or connect to the goal.
+// Every edge carries its length (m of sensor motion) and an uncertainty term u (m): the spread the
+// motion leaves in the directions no contact has collapsed, cost = length + λ·u (build_graph.hpp
+// states the model).
 #pragma once
 
 #include <Eigen/Core>
@@ -49,6 +50,9 @@ struct Node {
   Eigen::VectorXd approach;  ///< Face: free configuration a standoff off the face along n
   bool from_start = false;   ///< Face: the joint line from the start to `approach` is clear
   double depth = 0.0;        ///< Face: m from its contact to the region's border
+  /// m: the least spread along the manifold any edge of the graph lands a belief here with
+  /// (Start: s_0; a corner in 2-D: 0; unreached: infinity). Free-space edges leave from it.
+  double spread = 0.0;
 };
 
 struct Edge {
@@ -58,6 +62,11 @@ struct Edge {
   double length = 0.0;    ///< m of sensor motion
   double uncertainty = 0.0;
   double cost = 0.0;
+  /// Manifold → free space → manifold (a GuardedMove leaving a Face or Edge node): the free
+  /// configuration a retreat along the source's normal reaches first, then the connect to the
+  /// target's approach and the guarded move onto it. Empty for every other edge.
+  Eigen::VectorXd retreat;
+  bool leavesManifold() const { return retreat.size() > 0; }
 };
 
 struct EceGraph {

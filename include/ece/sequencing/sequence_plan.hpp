@@ -7,7 +7,9 @@
 //   (sp.found) json = ece::sequencing::sequencePlanJson(sp, graph, scene, robot.bodies(), task);
 //
 // Each edge of Π becomes its actions (Start → face: connect to the approach, then a guarded move
-// along −n; face → edge: a guarded slide; → Goal: a connect), with the contact observation the
+// along −n; face or edge → face through free space: a connect to the retreat configuration off
+// the source, a connect to the target's approach and the guarded move; face → edge: a guarded
+// slide; → Goal: a slide or a connect), with the contact observation the
 // nominal (noise-free) execution ends in as the expected observation. An edge whose nominal
 // execution does not end where it should (wrong contact, no contact, goal missed) is disabled
 // and Π searched again, as a lazy roadmap validates only the edges its path uses (paper §3.1:

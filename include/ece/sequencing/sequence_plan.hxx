@@ -39,6 +39,11 @@ bool realiseEdge(const Ctx& ctx, const Sensor& sensor, const EceGraph& g, int ei
     case EdgePolicy::GuardedMove: {
       const Cfg qa = to.approach, qv = to.q;
       u.type = policy::ActionType::Connect;
+      if (e.leavesManifold()) {  // off the source manifold along its normal, then through free
+                                 // space
+        u.target = Cfg(e.retreat);
+        if (run(u) != policy::StopEvent::Target) return false;
+      }
       u.target = qa;
       if (run(u) != policy::StopEvent::Target) return false;
       u.type = policy::ActionType::GuardedMove;

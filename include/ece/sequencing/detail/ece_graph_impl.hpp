@@ -2,6 +2,8 @@
 // ece::core by src/core/sequencing.cpp, or inline when header-only).
 #pragma once
 
+#include <cmath>
+
 #include "ece/sequencing/ece_graph.hpp"
 
 namespace ece::sequencing {
@@ -54,23 +56,32 @@ ECE_INLINE nlohmann::ordered_json graphJson(const EceGraph& g, const scene::Scen
     const Node& n = g.nodes[static_cast<std::size_t>(i)];
     J q = J::array();
     for (Eigen::Index k = 0; k < n.q.size(); ++k) q.push_back(n.q[k]);
-    nodes.push_back({{"id", i},
-                     {"kind", std::string(nodeKindName(n.kind))},
-                     {"label", nodeLabel(g, i, scene, bodies)},
-                     {"point", detail::vec3Json(n.point)},
-                     {"normal", detail::vec3Json(n.normal)},
-                     {"free_dims", n.free_dims},
-                     {"q", std::move(q)}});
+    J jn = {{"id", i},
+            {"kind", std::string(nodeKindName(n.kind))},
+            {"label", nodeLabel(g, i, scene, bodies)},
+            {"point", detail::vec3Json(n.point)},
+            {"normal", detail::vec3Json(n.normal)},
+            {"free_dims", n.free_dims},
+            {"q", std::move(q)}};
+    if (std::isfinite(n.spread)) jn["spread"] = n.spread;  // unreached nodes have none
+    nodes.push_back(std::move(jn));
   }
   j["nodes"] = std::move(nodes);
   J edges = J::array();
-  for (const Edge& e : g.edges)
-    edges.push_back({{"from", e.from},
-                     {"to", e.to},
-                     {"policy", std::string(edgePolicyName(e.policy))},
-                     {"length", e.length},
-                     {"uncertainty", e.uncertainty},
-                     {"cost", e.cost}});
+  for (const Edge& e : g.edges) {
+    J je = {{"from", e.from},
+            {"to", e.to},
+            {"policy", std::string(edgePolicyName(e.policy))},
+            {"length", e.length},
+            {"uncertainty", e.uncertainty},
+            {"cost", e.cost}};
+    if (e.leavesManifold()) {
+      J r = J::array();
+      for (Eigen::Index k = 0; k < e.retreat.size(); ++k) r.push_back(e.retreat[k]);
+      je["retreat"] = std::move(r);
+    }
+    edges.push_back(std::move(je));
+  }
   j["edges"] = std::move(edges);
   return j;
 }

@@ -119,6 +119,9 @@ struct GraphBuilder {
     face_node.assign(g.regions.size() * bodies.size(), -1);
   }
 
+  std::vector<Cfg> retreatsFrom(int v);  // detail/transfer_edges.hxx
+  void addTransferEdges();
+
   double cost(double length, double u) const { return length + settings.lambda * u; }
   geometry::Vec3 toolAt(const Cfg& q) const { return ctx.robot().toolPose(q).translation(); }
   geometry::Vec3 bodyAt(const Cfg& q, int b) const {
@@ -325,7 +328,7 @@ struct GraphBuilder {
             const double L = (bodyAt(qe, bs) - bodyAt(qf, bs)).norm();
             const double u =
                 task.sigma_motion * L * g.nodes[static_cast<std::size_t>(ei)].free_dims;
-            g.addEdge({fi, ei, EdgePolicy::GuardedSlide, slid, L, u, cost(L, u)});
+            g.addEdge({fi, ei, EdgePolicy::GuardedSlide, slid, L, u, cost(L, u), {}});
           }
         }
     }
@@ -349,7 +352,7 @@ struct GraphBuilder {
         // the face (2σ per direction, as b_0 is truncated, plus the motion's) within the depth.
         const double spread = 2.0 * s0 / std::sqrt(static_cast<double>(g.dims)) + sigma * L;
         if (spread <= n.depth)
-          g.addEdge({EceGraph::kStart, v, EdgePolicy::GuardedMove, -1, L, u, cost(L, u)});
+          g.addEdge({EceGraph::kStart, v, EdgePolicy::GuardedMove, -1, L, u, cost(L, u), {}});
       }
       ctx.detector().classify(qv, at_v);
       const double L = (toolAt(task.goal) - toolAt(qv)).norm();
@@ -357,17 +360,17 @@ struct GraphBuilder {
           belief::hasPair(at_goal, n.body[0],
                           g.regions[static_cast<std::size_t>(n.region[0])].obstacle)) {
         const double u = sigma * L * n.free_dims + s0 * n.free_dims;  // the normal stays collapsed
-        g.addEdge({v, EceGraph::kGoal, EdgePolicy::Slide, n.region[0], L, u, cost(L, u)});
+        g.addEdge({v, EceGraph::kGoal, EdgePolicy::Slide, n.region[0], L, u, cost(L, u), {}});
       }
       if (lineClear(ctx, qv, task.goal, at_v, at_goal)) {
         const double u = sigma * L * g.dims + s0 * n.free_dims;
-        g.addEdge({v, EceGraph::kGoal, EdgePolicy::Connect, -1, L, u, cost(L, u)});
+        g.addEdge({v, EceGraph::kGoal, EdgePolicy::Connect, -1, L, u, cost(L, u), {}});
       }
     }
     if (lineClear(ctx, task.start, task.goal, at_start, at_goal)) {
       const double L = (toolAt(task.goal) - toolAt(task.start)).norm();
       const double u = sigma * L * g.dims + s0 * g.dims;
-      g.addEdge({EceGraph::kStart, EceGraph::kGoal, EdgePolicy::Connect, -1, L, u, cost(L, u)});
+      g.addEdge({EceGraph::kStart, EceGraph::kGoal, EdgePolicy::Connect, -1, L, u, cost(L, u), {}});
     }
   }
 };
@@ -375,3 +378,5 @@ struct GraphBuilder {
 }  // namespace detail
 
 }  // namespace ece::sequencing
+
+#include "ece/sequencing/detail/transfer_edges.hxx"
