@@ -1,7 +1,8 @@
 // The tactile box localisation problem (data/problems/wam_box_localisation.json): it loads, its
 // start is valid, only the two fingertips may touch, the evaluation's shifted problems move the
 // box and the goal together, the J1 model of the shift meets the box where a moved box is met
-// (events within a stated band), and ConCERRT's policy branches on the fingertip events.
+// (events within a stated band), and ConCET's policy branches on the fingertip events and holds at
+// every shift.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
@@ -65,7 +66,8 @@ TEST_CASE("wam_box_localisation loads with a free start and the fingertips as it
   }
   CHECK(sensors == 2);
   // σ_init on J1 only: ±6 cm at the box face (r 0.80 m) is 2σ.
-  CHECK(p.start.sigma_init[0] * 2.0 * 0.80 == Approx(0.06).epsilon(1e-3));
+  CHECK(p.start.sigma_init[0] * 2.0 * 0.80 == Approx(0.07).epsilon(1e-3));  // ±6 cm and 1 cm more
+  CHECK(p.start.uniform);                                                   // a bound, not a spread
   for (int i = 1; i < 7; ++i) CHECK(p.start.sigma_init[i] == 0.0);
   const ece::sensing::ContactDetector<Arm> det(robot, p.scene, 1e-3);
   ece::belief::ContactList c;
@@ -235,12 +237,12 @@ TEST_CASE("the J1 model meets the box where a moved box is met, events within a 
   CHECK(both == 7);  // |d| <= 1.5 cm
 }
 
-TEST_CASE("ConCERRT's policy branches on the fingertip events and executes per box shift") {
+TEST_CASE("ConCET's policy branches on the fingertip events and executes at every box shift") {
   const auto p = ece::io::loadProblem(kFile);
   ea::SolveOptions o;
-  o.planner = "concerrt";
+  o.planner = "concet";
   o.seed = 1;
-  o.max_iterations = 500;  // seed 1 solves in 33
+  o.max_iterations = 500;  // seed 1 solves in 66
   const auto r = ea::solveProblem(p, o);
   REQUIRE(r.status == ece::planning::PlannerStatus::EXACT_SOLUTION);
   REQUIRE(ea::isPolicyPlan(r.plan));
@@ -257,12 +259,12 @@ TEST_CASE("ConCERRT's policy branches on the fingertip events and executes per b
   CHECK(labels.count("index_tip") == 1);
   CHECK(labels.count("little_tip") == 1);
   CHECK(labels.count("index_tip, little_tip") == 1);
-  // Executed with the box truly moved and in the J1 model: within ±2 cm both succeed (the
-  // bench gives the whole ±6 cm, docs/robots.md).
+  // Executed with the box truly moved and in the J1 model, at every shift the paper evaluated
+  // (the bench gives 200 executions per shift over 20 seeds, docs/robots.md).
   ea::ExecuteOptions eo;
   eo.trials = 100;
   eo.seed = 7;
-  for (double d : {-0.02, 0.0, 0.02}) {
+  for (double d : {-0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06}) {
     INFO("d " << d);
     const auto box =
         ea::executePolicyJson(ea::withObstacleMoved(p, "box", {0.0, d, 0.0}), r.plan, eo);
@@ -270,7 +272,7 @@ TEST_CASE("ConCERRT's policy branches on the fingertip events and executes per b
     CHECK(box.rate() >= 0.9);
     CHECK(yaw.rate() >= 0.9);
   }
-  // And the policy does not succeed where it cannot: the box 12 cm away, outside ±2σ.
+  // And the policy does not succeed where it cannot: the box 12 cm away, outside its b_0.
   const auto far =
       ea::executePolicyJson(ea::withObstacleMoved(p, "box", {0.0, 0.12, 0.0}), r.plan, eo);
   CHECK(far.rate() < 0.5);
