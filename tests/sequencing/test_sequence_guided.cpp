@@ -10,6 +10,7 @@
 #include "ece/io/problem_io.hpp"
 #include "ece/robot/wam.hpp"
 #include "ece/sequencing/sequence_guided.hpp"
+#include "ece/sequencing/sequence_repair.hpp"
 
 namespace {
 using ece::planning::PlannerStatus;
@@ -149,4 +150,34 @@ TEST_CASE("ConCESRT reports the root tree's guidance (gripper_pomdp has a Π)",
   REQUIRE(g["sequence"]["nodes"].size() >= 2);
   CHECK(g["sequence"]["nodes"].front() == "start");
   CHECK(g["sequence"]["nodes"].back() == "goal");
+}
+
+TEST_CASE("The repair rule gives a step up after 12 failures from 3 vertices, or 50 from any",
+          "[sequencing]") {
+  using ece::sequencing::StepLedger;
+  StepLedger one, three, reset;
+  one.reset(2);
+  three.reset(2);
+  reset.reset(2);
+  // One vertex failing says little about the step: only the long run gives it up.
+  for (int i = 1; i < ece::sequencing::kRepairRun; ++i) CHECK_FALSE(one.record(1, 7, true, false));
+  CHECK(one.record(1, 7, false, false));
+  // Failures from three beliefs at the manifold give it up after 12.
+  for (int i = 1; i < ece::sequencing::kRepairFailures; ++i)
+    CHECK_FALSE(three.record(0, i % 3, false, false));
+  CHECK(three.record(0, 5, false, false));
+  CHECK(three[0].run_vertices.size() == 4);
+  CHECK(three[1].run == 0);  // the other step is untouched
+  // A proposal that reaches the next manifold starts the count again.
+  for (int i = 0; i < 11; ++i) CHECK_FALSE(reset.record(0, i, false, false));
+  CHECK_FALSE(reset.record(0, 1, true, true));
+  CHECK(reset[0].run == 0);
+  CHECK(reset[0].reached == 1);
+  CHECK(reset[0].added == 1);
+  for (int i = 1; i < ece::sequencing::kRepairFailures; ++i)
+    CHECK_FALSE(reset.record(0, i, false, false));
+  CHECK(reset.record(0, 20, false, false));
+  // A dropped step is not given up twice.
+  reset.drop(0);
+  CHECK_FALSE(reset.record(0, 21, false, false));
 }

@@ -19,6 +19,11 @@
 // 2. TASK_SAMPLE: RANDOM_CONFIG restricted to C_task (goal bias kept), CERRT's γ-weighted
 //    nearest neighbour (excluding vertices with > 50 failures, as CET/CEET) and its action choice
 //    (connect, guarded move, slide): exploration around Π where its own steps fail.
+// Lazy repair (sequence_repair.hpp states the rule): a step of Π whose proposals keep failing to
+// reach its next manifold is given up; its graph edge is disabled and the graph searched again
+// (search.hpp's `disabled`), and a new Π, when there is one, replaces the old (C_task, steps and
+// every vertex's progress rebuilt); without one, NEXT_ECE stops for that step and the steps
+// before it, and C_task sampling takes every proposal. guidanceJson() lists the repairs.
 // Fallback: when no Π reaches the goal (gripper_maze, gripper_large_maze: the graph has no
 // manifold → free space → manifold edges, docs/sequencing.md) the proposals are CEET's
 // (workspace spheres), and guidanceJson() says "workspace_fallback": this is not Π guidance.
@@ -37,6 +42,7 @@
 #include "ece/planning/expand_ceet.hpp"
 #include "ece/sequencing/build_graph.hpp"
 #include "ece/sequencing/search.hpp"
+#include "ece/sequencing/sequence_repair.hpp"
 #include "ece/sequencing/task_space.hpp"
 
 namespace ece::sequencing {
@@ -69,21 +75,24 @@ class SequenceExpand {
       : random_(ctx, problem, settings),
         lower_(ctx.robot().lowerLimits()),
         upper_(ctx.robot().upperLimits()),
+        start_(problem.start),
         goal_(problem.goal),
-        goal_bias_(settings.goal_bias) {
+        goal_bias_(settings.goal_bias),
+        robot_(&ctx.robot()),
+        goal_tool_(ctx.robot().toolPose(problem.goal).translation()),
+        goal_tolerance_(problem.goal_tolerance) {
     graph_ = buildGraph(ctx, problem);
     pi_ = shortestSequence(graph_);
-    for (int v : pi_.nodes)
-      labels_.push_back(nodeLabel(graph_, v, ctx.scene(), ctx.robot().bodies()));
+    for (int v = 0; v < static_cast<int>(graph_.nodes.size()); ++v)
+      node_labels_.push_back(nodeLabel(graph_, v, ctx.scene(), ctx.robot().bodies()));
     if (!pi_.found) {
       fallback_.emplace(ctx, problem, settings);
       return;
     }
-    const double radius = kTubeBase + kTubeSpread * problem.sigma_init.cwiseAbs().maxCoeff();
-    task_ = buildTaskSpace(graph_, pi_, problem.start, problem.goal, radius);
-    frontier_.resize(task_.steps.size());
-    step_tries_.assign(task_.steps.size(), 0);
-    step_added_.assign(task_.steps.size(), 0);
+    initial_ = pi_;
+    disabled_.assign(graph_.edges.size(), 0);
+    radius_ = kTubeBase + kTubeSpread * problem.sigma_init.cwiseAbs().maxCoeff();
+    useSequence();
   }
 
   /// The ECE graph of `problem` (its start belief, goal and the context's motion noise).
@@ -124,8 +133,13 @@ class SequenceExpand {
   const EceGraph& graph() const { return graph_; }
   const Sequence& sequence() const { return pi_; }
   const TaskSpace<Configuration>& taskSpace() const { return task_; }
-  /// The furthest step of Π vertex v meets the precondition of (−1: none).
+  /// The furthest step of Π vertex v meets the precondition of (−1: none; the number of steps:
+  /// every valid particle's tool within the goal tolerance, past Π's last step).
   int progress(int v) const { return progress_[static_cast<std::size_t>(v)]; }
+  /// The lazy repairs made so far (sequence_repair.hpp), in order.
+  const std::vector<RepairRecord>& repairs() const { return repairs_; }
+  /// True when NEXT_ECE no longer proposes step k of the current Π.
+  bool stepDropped(int k) const { return ledger_.dropped(k); }
 
   void excludeFailuresAbove(int n) {
     max_failures_ = n;
@@ -139,21 +153,28 @@ class SequenceExpand {
     if (progress_.size() <= static_cast<std::size_t>(v))
       progress_.resize(static_cast<std::size_t>(v) + 1, -1);
     progress_[static_cast<std::size_t>(v)] = p;
-    if (p >= 0) frontier_[static_cast<std::size_t>(p)].push_back(v);
+    if (p >= 0 && p < static_cast<int>(frontier_.size()))
+      frontier_[static_cast<std::size_t>(p)].push_back(v);
   }
 
   void feedback(const planning::Tree<T>& tree, int near, int first, int count) {
     if (fallback_) return fallback_->feedback(tree, near, first, count);
-    if (last_step_ >= 0 && count > 0) ++step_added_[static_cast<std::size_t>(last_step_)];
+    if (last_step_ < 0) return;
+    const int k = last_step_;
+    last_step_ = -1;
+    bool reached = false;  // a new vertex at a later step of Π: the funnel worked
+    for (int v = first; count > 0 && v < first + count; ++v) reached = reached || progress(v) > k;
+    if (ledger_.record(k, near, count > 0, reached)) repair(tree, k);
   }
 
   std::optional<planning::Proposal<T>> propose(const planning::Tree<T>& tree,
                                                const typename T::Context& ctx, belief::Rng& rng) {
     if (fallback_) return fallback_->propose(tree, ctx, rng);
     last_step_ = -1;
+    ++proposals_;
     if (belief::uniform01(rng) < kSequenceBias)
       if (auto p = nextEce(tree, ctx, rng)) {
-        ++step_tries_[static_cast<std::size_t>(last_step_)];
+        ledger_.proposed(last_step_);
         return p;
       }
     ++task_proposals_;
@@ -179,19 +200,67 @@ class SequenceExpand {
       j["fallback"] = "ceet";
       return j;
     }
-    nlohmann::ordered_json steps = nlohmann::ordered_json::array();
-    for (std::size_t k = 0; k < task_.steps.size(); ++k)
-      steps.push_back({{"policy", stepKindName(task_.steps[k].kind)},
-                       {"proposed", step_tries_[k]},
-                       {"added", step_added_[k]}});
-    j["sequence"] = {{"nodes", labels_}, {"cost", pi_.cost}};
-    j["steps"] = std::move(steps);  // NEXT_ECE proposals per step of Π and how many succeeded
+    j["sequence"] = {{"nodes", labelsOf(pi_)}, {"cost", pi_.cost}};  // the Π guiding at the end
+    j["steps"] = ledger_.json(task_.steps);  // NEXT_ECE proposals per step of that Π
     j["tube_radius"] = task_.radius;
     j["task_samples"] = task_proposals_;
+    nlohmann::ordered_json rs = nlohmann::ordered_json::array();
+    for (const auto& r : repairs_) rs.push_back(r.json());
+    j["repairs"] = std::move(rs);
+    if (!repairs_.empty())
+      j["initial_sequence"] = {{"nodes", labelsOf(initial_)}, {"cost", initial_.cost}};
     return j;
   }
 
  private:
+  std::vector<std::string> labelsOf(const Sequence& pi) const {
+    std::vector<std::string> out;
+    for (int v : pi.nodes) out.push_back(node_labels_[static_cast<std::size_t>(v)]);
+    return out;
+  }
+
+  /// C_task and the steps of the current Π, the ledger reset, the frontier emptied.
+  void useSequence() {
+    task_ = buildTaskSpace(graph_, pi_, start_, goal_, radius_);
+    frontier_.assign(task_.steps.size(), {});
+    ledger_.reset(task_.steps.size());
+  }
+
+  /// Lazy repair of Π (sequence_repair.hpp): step k is given up and its edge disabled; a new Π
+  /// from the graph search replaces the old one, or, without one, NEXT_ECE stops for steps ≤ k.
+  void repair(const planning::Tree<T>& tree, int k) {
+    const auto& s = task_.steps[static_cast<std::size_t>(k)];
+    const auto& led = ledger_[static_cast<std::size_t>(k)];
+    RepairRecord r;
+    r.step = k;
+    r.policy = stepKindName(s.kind);
+    r.edge = s.edge;
+    r.from = node_labels_[static_cast<std::size_t>(s.from)];
+    r.to = node_labels_[static_cast<std::size_t>(s.to)];
+    r.proposed = led.proposed;
+    r.run = led.run;
+    r.vertices = static_cast<int>(led.run_vertices.size());
+    r.iteration = proposals_;
+    if (s.edge >= 0) disabled_[static_cast<std::size_t>(s.edge)] = 1;
+    Sequence next = shortestSequence(graph_, disabled_);
+    r.switched = next.found;
+    if (next.found) {
+      pi_ = std::move(next);
+      r.nodes = labelsOf(pi_);
+      r.cost = pi_.cost;
+      useSequence();
+      for (int v = 0; v < static_cast<int>(tree.size()); ++v) {  // progress under the new Π
+        const int p = stepOf(tree[v]);
+        progress_[static_cast<std::size_t>(v)] = p;
+        if (p >= 0 && p < static_cast<int>(frontier_.size()))
+          frontier_[static_cast<std::size_t>(p)].push_back(v);
+      }
+    } else {
+      for (int j = 0; j <= k; ++j) ledger_.drop(j);  // they only lead into step k
+    }
+    repairs_.push_back(std::move(r));
+  }
+
   /// True when every valid particle touches each (body, obstacle) pair of `at`.
   static bool touchesAll(const typename T::Belief& b, const std::vector<std::array<int, 2>>& at) {
     int valid = 0;
@@ -204,9 +273,22 @@ class SequenceExpand {
     return valid > 0;
   }
 
+  /// True when every valid particle's tool is within the goal tolerance (the goal test without
+  /// Eq. 1's allowance): the last step of Π reached its manifold.
+  bool atGoal(const typename T::Belief& b) const {
+    int valid = 0;
+    for (const auto& p : b.particles) {
+      if (!p.valid) continue;
+      ++valid;
+      if ((robot_->toolPose(p.q).translation() - goal_tool_).norm() > goal_tolerance_) return false;
+    }
+    return valid > 0;
+  }
+
   /// The furthest step of Π whose precondition the vertex meets, or −1.
   int stepOf(const planning::Vertex<T>& v) const {
     const auto& steps = task_.steps;
+    if (atGoal(v.belief)) return static_cast<int>(steps.size());
     for (int k = static_cast<int>(steps.size()) - 1; k >= 0; --k) {
       const auto& s = steps[static_cast<std::size_t>(k)];
       if (!s.at.empty()) {
@@ -227,6 +309,7 @@ class SequenceExpand {
   std::optional<planning::Proposal<T>> nextEce(const planning::Tree<T>& tree,
                                                const typename T::Context& ctx, belief::Rng& rng) {
     for (int k = static_cast<int>(frontier_.size()) - 1; k >= 0; --k) {
+      if (ledger_.dropped(k)) continue;
       ids_.clear();
       for (int v : frontier_[static_cast<std::size_t>(k)])
         if (max_failures_ < 0 || tree[v].failures <= max_failures_) ids_.push_back(v);
@@ -284,19 +367,25 @@ class SequenceExpand {
 
   planning::RandomExpand<T> random_;
   std::optional<planning::CeetExpand<T>> fallback_;
-  Configuration lower_, upper_, goal_;
+  Configuration lower_, upper_, start_, goal_;
   double goal_bias_;
+  double radius_ = 0.0;
+  const typename T::Robot* robot_;  ///< the context's, which outlives the solve's Expand
+  geometry::Vec3 goal_tool_;
+  double goal_tolerance_;
   EceGraph graph_;
-  Sequence pi_;
-  std::vector<std::string> labels_;
+  Sequence pi_, initial_;  ///< the Π guiding now, and the first one (before any repair)
+  std::vector<std::string> node_labels_;  ///< every graph node's label
+  std::vector<char> disabled_;            ///< edges given up by the lazy repair
+  std::vector<RepairRecord> repairs_;
+  StepLedger ledger_;
   TaskSpace<Configuration> task_;
   std::vector<int> progress_;
   std::vector<std::vector<int>> frontier_;  ///< vertices by the step they are at
   std::vector<int> ids_;
   int max_failures_ = kDefaultMaxFailures;
   int last_step_ = -1;  ///< the step of Π the last proposal took (−1: a C_task sample)
-  std::vector<std::int64_t> step_tries_, step_added_;
-  std::int64_t task_proposals_ = 0;
+  std::int64_t task_proposals_ = 0, proposals_ = 0;
 };
 
 }  // namespace ece::sequencing

@@ -58,6 +58,7 @@ template <class Cfg>
 struct SequenceStep {
   StepKind kind = StepKind::ConnectToGoal;
   int from = -1, to = -1;  ///< graph nodes of the edge
+  int edge = -1;           ///< the graph edge (both parts of a guarded move share one)
   /// Where a belief must be for this step (its precondition): touching these (body, obstacle)
   /// pairs with every valid particle; none for the steps from free space.
   std::vector<std::array<int, 2>> at;
@@ -148,6 +149,7 @@ TaskSpace<Cfg> buildTaskSpace(const EceGraph& g, const Sequence& pi, const Cfg& 
     SequenceStep<Cfg> s;
     s.from = e.from;
     s.to = e.to;
+    s.edge = ei;
     s.at = detail::contactsOf(g, e.from);
     s.target = e.to == EceGraph::kGoal ? goal : detail::toConfiguration<Cfg>(to.q);
     if (e.slide_region >= 0) {
