@@ -67,7 +67,9 @@ int repairsOf(const ece::app::SolveResult& r) {
   return static_cast<int>(r.plan["guidance"]["repairs"].size());
 }
 
-bool contingent(const std::string& planner) { return planner.rfind("con", 0) == 0; }
+bool contingent(const std::string& planner) {
+  return planner.rfind("con", 0) == 0;
+}
 
 /// The problem NAME or NAME@SIGMA, with the bench's noise (header comment).
 ece::scene::Problem loadSpec(const std::string& spec) {
@@ -141,7 +143,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "%s %s seed %d: %s %.3f s, %lld it, P(pi) %.3f, exec %.3f, guidance %s, "
                      "repairs %d\n",
-                     spec.c_str(), planner.c_str(), s, ok ? "solved" : plan ? "policy" : "unsolved",
+                     spec.c_str(), planner.c_str(), s,
+                     ok     ? "solved"
+                     : plan ? "policy"
+                            : "unsolved",
                      r.time, static_cast<long long>(r.iterations), r.p_pi, rate,
                      guidanceOf(r).c_str(), repairsOf(r));
       }

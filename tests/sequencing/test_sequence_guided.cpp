@@ -160,24 +160,31 @@ TEST_CASE("The repair rule gives a step up after 12 failures from 3 vertices, or
   three.reset(2);
   reset.reset(2);
   // One vertex failing says little about the step: only the long run gives it up.
-  for (int i = 1; i < ece::sequencing::kRepairRun; ++i) CHECK_FALSE(one.record(1, 7, true, false));
-  CHECK(one.record(1, 7, false, false));
+  for (int i = 1; i < ece::sequencing::kRepairRun; ++i)
+    CHECK_FALSE(one.record(1, 7, true, false, 2));
+  CHECK(one.record(1, 7, false, false, 2));
   // Failures from three beliefs at the manifold give it up after 12.
   for (int i = 1; i < ece::sequencing::kRepairFailures; ++i)
-    CHECK_FALSE(three.record(0, i % 3, false, false));
-  CHECK(three.record(0, 5, false, false));
+    CHECK_FALSE(three.record(0, i % 3, false, false, 9));
+  CHECK(three.record(0, 5, false, false, 9));
   CHECK(three[0].run_vertices.size() == 4);
   CHECK(three[1].run == 0);  // the other step is untouched
+  // When the failing vertex is the only one that can take the step, 12 failures give it up.
+  StepLedger alone;
+  alone.reset(1);
+  for (int i = 1; i < ece::sequencing::kRepairFailures; ++i)
+    CHECK_FALSE(alone.record(0, 4, false, false, 1));
+  CHECK(alone.record(0, 4, false, false, 1));
   // A proposal that reaches the next manifold starts the count again.
-  for (int i = 0; i < 11; ++i) CHECK_FALSE(reset.record(0, i, false, false));
-  CHECK_FALSE(reset.record(0, 1, true, true));
+  for (int i = 0; i < 11; ++i) CHECK_FALSE(reset.record(0, i, false, false, 9));
+  CHECK_FALSE(reset.record(0, 1, true, true, 9));
   CHECK(reset[0].run == 0);
   CHECK(reset[0].reached == 1);
   CHECK(reset[0].added == 1);
   for (int i = 1; i < ece::sequencing::kRepairFailures; ++i)
-    CHECK_FALSE(reset.record(0, i, false, false));
-  CHECK(reset.record(0, 20, false, false));
+    CHECK_FALSE(reset.record(0, i, false, false, 9));
+  CHECK(reset.record(0, 20, false, false, 9));
   // A dropped step is not given up twice.
   reset.drop(0);
-  CHECK_FALSE(reset.record(0, 21, false, false));
+  CHECK_FALSE(reset.record(0, 21, false, false, 9));
 }

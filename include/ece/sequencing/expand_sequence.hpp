@@ -164,7 +164,10 @@ class SequenceExpand {
     last_step_ = -1;
     bool reached = false;  // a new vertex at a later step of Π: the funnel worked
     for (int v = first; count > 0 && v < first + count; ++v) reached = reached || progress(v) > k;
-    if (ledger_.record(k, near, count > 0, reached)) repair(tree, k);
+    int eligible = 0;  // the vertices that could take step k now
+    for (int v : frontier_[static_cast<std::size_t>(k)])
+      eligible += max_failures_ < 0 || tree[v].failures <= max_failures_;
+    if (ledger_.record(k, near, count > 0, reached, eligible)) repair(tree, k);
   }
 
   std::optional<planning::Proposal<T>> propose(const planning::Tree<T>& tree,

@@ -3,21 +3,22 @@
 //
 // Usage (SequenceExpand does this):
 //   StepLedger ledger;  ledger.reset(task.steps.size());
-//   if (ledger.record(k, near, added, reached)) repair(k);   // after each NEXT_ECE proposal
+//   if (ledger.record(k, near, added, reached, eligible)) repair(k);  // after NEXT_ECE
 //   j["steps"] = ledger.json(task.steps);
 //
 // The rule. A step of Π is a funnel onto its next manifold Υ_{k+1}: a proposal of step k from a
 // vertex meeting its precondition succeeds when it adds a vertex that meets a later step's
 // precondition (or ends the solve at the goal). A step is given up when its last
-// kRepairFailures proposals all failed and came from at least kRepairVertices distinct vertices,
-// or when kRepairRun proposals failed in a row from any number of vertices. Why both: one
-// vertex failing says little about the step (its particles may be spread badly, and the
-// planner's own rule already drops a vertex after 50 failed expansions), failures from several
-// beliefs at the same manifold say the transition itself does not work under this noise; a
-// step that reaches its manifold with probability p ≥ 0.2 per proposal fails 12 times in a row
-// with probability 0.8¹² < 0.07, and wrongly giving it up costs little (C_task sampling and the
-// goal connect of Alg. 1 still run). The second bound catches a frontier of one or two vertices
-// whose proposals add vertices that do not progress (those never count as the tree's failures).
+// kRepairFailures proposals all failed and came from at least kRepairVertices distinct vertices
+// or from every vertex that can take it now (its frontier, less the vertices the NN exclusion
+// dropped), or when kRepairRun proposals failed in a row. Why: one vertex failing while others
+// could take the step says little about the step (its particles may be spread badly, and the
+// planner's own rule drops a vertex after 50 failed expansions); failures from several beliefs
+// at the same manifold, or from all there are, say the transition does not work under this
+// noise. A step that reaches its manifold with probability p ≥ 0.2 per proposal fails 12 times
+// in a row with probability 0.8¹² < 0.07, and wrongly giving it up costs little (C_task sampling
+// and the goal connect of Alg. 1 still run). The last bound catches a growing frontier whose
+// proposals add vertices that do not progress (those never count as the tree's failures).
 // The rule depends only on counts, so it draws nothing: the same seed gives the same bytes.
 #pragma once
 
@@ -52,8 +53,9 @@ class StepLedger {
   void drop(int k) { steps_[static_cast<std::size_t>(k)].dropped = true; }
   void proposed(int k) { ++steps_[static_cast<std::size_t>(k)].proposed; }
 
-  /// The outcome of one proposal of step k from vertex v; true when the rule gives the step up.
-  bool record(int k, int v, bool added, bool reached) {
+  /// The outcome of one proposal of step k from vertex v, with `eligible` vertices able to take
+  /// the step now; true when the rule gives the step up.
+  bool record(int k, int v, bool added, bool reached, int eligible) {
     Step& s = steps_[static_cast<std::size_t>(k)];
     s.added += added;
     if (reached) {
@@ -67,7 +69,8 @@ class StepLedger {
       s.run_vertices.push_back(v);
     const int distinct = static_cast<int>(s.run_vertices.size());
     return !s.dropped &&
-           ((s.run >= kRepairFailures && distinct >= kRepairVertices) || s.run >= kRepairRun);
+           ((s.run >= kRepairFailures && (distinct >= kRepairVertices || distinct >= eligible)) ||
+            s.run >= kRepairRun);
   }
 
   /// Per step of Π: its policy, NEXT_ECE proposals, how many added a vertex and how many reached
@@ -93,10 +96,10 @@ struct RepairRecord {
   int step = -1;
   std::string policy, from, to;  ///< the step's local policy and its edge's node labels
   int edge = -1;
-  std::int64_t proposed = 0;     ///< NEXT_ECE proposals of the step before it was given up
-  int run = 0, vertices = 0;     ///< the failures in a row, and their distinct vertices
-  std::int64_t iteration = 0;    ///< the planner's proposal count when it happened
-  bool switched = false;         ///< true: a new Π; false: no alternative, C_task sampling
+  std::int64_t proposed = 0;       ///< NEXT_ECE proposals of the step before it was given up
+  int run = 0, vertices = 0;       ///< the failures in a row, and their distinct vertices
+  std::int64_t iteration = 0;      ///< the planner's proposal count when it happened
+  bool switched = false;           ///< true: a new Π; false: no alternative, C_task sampling
   std::vector<std::string> nodes;  ///< the new Π's node labels (switched)
   double cost = 0.0;               ///< the new Π's cost (switched)
 
