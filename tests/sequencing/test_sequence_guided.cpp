@@ -43,7 +43,7 @@ TEST_CASE("CESRT on wam_wall: Π guides, and every C_task draw lies in the tube 
   using R = ece::robot::BarrettWam;
   using T = ece::app::ProblemTraits<R>;
   const auto robot = ece::robot::makeBarrettWam(pr.robot.base_offset);
-  auto pp = ece::app::planningProblem<R>(pr, 3);
+  auto pp = ece::app::planningProblem<R>(pr, 2);  // seed 2: solved before any repair
   const auto c = ece::app::plannerConfiguration(pr.params);
   ece::sequencing::Cesrt<T> planner(robot, pr.scene, ece::app::makeSensor(pr.sensor),
                                     ece::app::makeNoise<R::kDof>(pr), pp, c.planner);
@@ -52,6 +52,7 @@ TEST_CASE("CESRT on wam_wall: Π guides, and every C_task draw lies in the tube 
           PlannerStatus::EXACT_SOLUTION);
   const auto& e = planner.expansion();
   REQUIRE(e.guided());
+  REQUIRE(e.repairs().empty());  // the initial Π still guides (the repair tests are below)
   const auto& ts = e.taskSpace();
   // Π = guarded move onto the recess floor, slide to the goal: connect to the approach, guarded
   // move, slide; the polyline start → approach → floor → goal.
@@ -150,6 +151,62 @@ TEST_CASE("ConCESRT reports the root tree's guidance (gripper_pomdp has a Π)",
   REQUIRE(g["sequence"]["nodes"].size() >= 2);
   CHECK(g["sequence"]["nodes"].front() == "start");
   CHECK(g["sequence"]["nodes"].back() == "goal");
+}
+
+TEST_CASE(
+    "CESRT on wam_wall: the lazy repair gives up the slide to the goal, not the steps that work",
+    "[sequencing][data]") {
+  // wam_wall's slide to the goal never yields a valid conformant belief (5 of 20 particles also
+  // touch the recess top); the connect to the approach and the guarded move onto the floor do.
+  const auto p = load("wam_wall");
+  for (std::uint64_t seed : {1, 3}) {
+    CAPTURE(seed);
+    const auto r = ece::app::solveProblem(p, opts("cesrt", seed, 400));
+    REQUIRE(r.status == PlannerStatus::EXACT_SOLUTION);
+    const auto& g = r.plan["guidance"];
+    REQUIRE(g["repairs"].size() >= 1);
+    const auto& first = g["repairs"][0];
+    CHECK(first["step"] == 2);
+    CHECK(first["policy"] == "slide");
+    CHECK(first["edge"]["to"] == "goal");
+    CHECK(first["failed_in_a_row"].get<int>() >= ece::sequencing::kRepairFailures);
+    // The graph has another Π without that edge: onto the same floor, then a connect.
+    REQUIRE(first.contains("switched_to"));
+    const auto& nodes = first["switched_to"]["nodes"];
+    CHECK(nodes.front() == "start");
+    CHECK(nodes.back() == "goal");
+    CHECK(first["switched_to"]["cost"].get<double>() >=
+          g["initial_sequence"]["cost"].get<double>());
+    // Steps that reach their manifold are never given up: no repair names the initial Π's
+    // connect to the approach or guarded move.
+    for (const auto& rep : g["repairs"]) {
+      CHECK(rep["policy"] != "connect_approach");
+      CHECK(rep["policy"] != "guarded_move");
+    }
+  }
+}
+
+TEST_CASE("CESRT: a solve that ends before a step fails 12 times repairs nothing",
+          "[sequencing][data]") {
+  // Seed 2 solves wam_wall in 32 iterations with 7 slide proposals, all from one floor vertex.
+  const auto p = load("wam_wall");
+  const auto r = ece::app::solveProblem(p, opts("cesrt", 2, 400));
+  REQUIRE(r.status == PlannerStatus::EXACT_SOLUTION);
+  const auto& g = r.plan["guidance"];
+  CHECK(g["repairs"].empty());
+  CHECK_FALSE(g.contains("initial_sequence"));
+  for (const auto& s : g["steps"]) CHECK(s["dropped"] == false);
+  CHECK(g["steps"][1]["reached"].get<int>() >= 1);  // the guarded move reached the floor
+}
+
+TEST_CASE("CESRT: a repaired solve gives the same plan bytes twice", "[sequencing][data]") {
+  const auto p = load("wam_wall");
+  const auto a = ece::app::solveProblem(p, opts("cesrt", 1, 400));
+  const auto b = ece::app::solveProblem(p, opts("cesrt", 1, 400));
+  REQUIRE(a.status == PlannerStatus::EXACT_SOLUTION);
+  CHECK(a.plan["guidance"]["repairs"].size() >= 1);
+  CHECK(a.plan.dump() == b.plan.dump());
+  CHECK(a.iterations == b.iterations);
 }
 
 TEST_CASE("The repair rule gives a step up after 12 failures from 3 vertices, or 50 from any",
