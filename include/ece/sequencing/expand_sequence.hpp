@@ -167,7 +167,11 @@ class SequenceExpand {
     int eligible = 0;  // the vertices that could take step k now
     for (int v : frontier_[static_cast<std::size_t>(k)])
       eligible += max_failures_ < 0 || tree[v].failures <= max_failures_;
-    if (ledger_.record(k, near, count > 0, reached, eligible)) repair(tree, k);
+    // Steps from free space (connect to the approach, Start → Goal) are never given up: their
+    // failures from arbitrary free vertices are about free paths, which C_task sampling explores.
+    const auto& st = task_.steps[static_cast<std::size_t>(k)];
+    const bool from_free = st.at.empty() && st.kind != StepKind::GuardedOnto;
+    if (ledger_.record(k, near, count > 0, reached, eligible) && !from_free) repair(tree, k);
   }
 
   std::optional<planning::Proposal<T>> propose(const planning::Tree<T>& tree,
