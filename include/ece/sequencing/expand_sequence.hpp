@@ -125,8 +125,8 @@ class SequenceExpand {
   }
 
   static constexpr const char* kNoSequence =
-      "no ECE sequence reaches the goal (the graph has no manifold -> free space -> manifold "
-      "edges)";
+      "no ECE sequence reaches the goal (free-space edges are straight joint lines; free "
+      "paths with a turn are not in the graph)";
 
   /// True when Π guides the proposals; false: CEET's workspace guidance does (no Π).
   bool guided() const { return !fallback_; }
