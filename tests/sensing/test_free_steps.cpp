@@ -3,8 +3,10 @@
 // what probe does on every step of random lines through every bundled problem.
 #include <catch2/catch.hpp>
 #include <random>
+#include <span>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "ece/app/solve.hpp"
 #include "ece/core/defaults.hpp"
@@ -139,6 +141,7 @@ TEST_CASE("probeStep gives probe's answer on every step of random lines, bundled
         for (int j = 0; j < R::kDof; ++j) dq[j] = n(rng);
         dq *= p.params.step / dq.norm();
         stepper.beginMotion();
+        int touched = 0;
         for (int k = 0; k < 400; ++k) {
           // Per-step noise, as the noise models perturb the commanded step.
           const Cfg step = dq + 0.2 * p.params.step * Cfg::NullaryExpr([&] { return n(rng); });
@@ -148,9 +151,15 @@ TEST_CASE("probeStep gives probe's answer on every step of random lines, bundled
           INFO(name << " line " << line << " step " << k);
           REQUIRE(a == b);
           ++steps;
-          if (b != sensing::Probe::Free) {
-            (b == sensing::Probe::Touch ? touches : infeasible) += 1;
+          if (b == sensing::Probe::Infeasible) {
+            ++infeasible;
             break;
+          }
+          // A motion leaving its initial contact steps on through a few touches (the
+          // certificate of the motion must account for them); the others stop at the first.
+          if (b == sensing::Probe::Touch) {
+            ++touches;
+            if (line % 3 != 0 || ++touched > 3) break;
           }
           q = next;
         }
@@ -159,6 +168,31 @@ TEST_CASE("probeStep gives probe's answer on every step of random lines, bundled
                 << " infeasible, " << stepper.certifiedSteps() << " certified");
       CHECK(touches + infeasible > 50);
       CHECK(stepper.certifiedSteps() > steps / 10);  // the certificate did answer
+    });
+  }
+}
+
+TEST_CASE("feasible answers as scene::selfCollides on random configurations") {
+  // The detector tests each pair with boxes computed once per configuration; the answer must
+  // be the scene's pairwise test's, on every bundled robot, both ways.
+  std::mt19937_64 rng(5);
+  for (const char* name : kProblems) {
+    const scene::Problem p = io::loadProblem(kData + "/problems/" + name + ".json");
+    io::visitRobot(p.robot, [&](const auto& robot) {
+      using R = std::decay_t<decltype(robot)>;
+      const sensing::ContactDetector<R> det(robot, p.scene, core::kDefaultMargin);
+      std::vector<geometry::Pose> X(robot.bodies().size());
+      int colliding = 0;
+      for (int trial = 0; trial < 3000; ++trial) {
+        const auto q = randomConfiguration(robot, rng);
+        robot.bodyPoses(q, std::span<geometry::Pose>(X));
+        const bool hit = scene::selfCollides(robot.bodies(), X, robot.selfCollisionPairs());
+        INFO(name << " trial " << trial);
+        REQUIRE(det.feasible(q) == !hit);
+        colliding += hit;
+      }
+      INFO(name << ": " << colliding << " of 3000 self-collide");
+      CHECK((robot.selfCollisionPairs().empty() || colliding > 0));
     });
   }
 }

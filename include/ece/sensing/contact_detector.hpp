@@ -3,8 +3,7 @@
 // Usage:
 //   ece::sensing::ContactDetector<R> det(robot, scene, /*margin=*/1e-3);
 //   if (det.touches(q)) ...;          // boolean, cheapest: any body near an obstacle
-//   ece::belief::ContactList contacts;
-//   if (det.classify(q, contacts) == ContactStatus::Invalid) ...;
+//   ece::belief::ContactList c; if (det.classify(q, c) == ContactStatus::Invalid) ...;
 //   det.beginMotion();                 // then per step dq of a joint-space line:
 //   if (det.probeStep(q + dq, dq) == Probe::Free) ...;  // probe(q + dq)'s answer, often no FK
 //
@@ -16,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -36,12 +36,12 @@ template <robot::Robot R>
 class ContactDetector {
  public:
   using Configuration = typename R::Configuration;
+  using Bounds = Eigen::Matrix<double, Eigen::Dynamic, R::kDof>;  ///< rows x dof swept bounds
 
   ContactDetector(const R& robot, const scene::Scene& scene, double margin)
       : robot_(&robot), scene_(&scene), margin_(margin) {
     poses_.resize(robot.bodies().size());
     contacts_.reserve(16);
-    sensor_.clear();
     for (const auto& b : robot.bodies()) sensor_.push_back(b.is_sensor);
     // The swept bounds as matrices (one product per step). A pair moves relative to itself only
     // through the joints between its two links: the nearer body's link frame carries the
@@ -55,6 +55,11 @@ class ContactDetector {
           std::to_string(bounds.size()) + " motion bounds (expected bodies x dof = " +
           std::to_string(robot.bodies().size() * R::kDof) + ", none negative)");
     const auto& pairs = robot.selfCollisionPairs();
+    for (const auto& [a, c] : pairs)  // checked once here, not on every probe
+      if (a < 0 || c < 0 || a >= nb || c >= nb)
+        throw std::invalid_argument("ContactDetector: robot '" + std::string(robot.name()) +
+                                    "' has a self-collision pair outside its bodies: (" +
+                                    std::to_string(a) + ", " + std::to_string(c) + ")");
     body_bounds_.setZero(nb, R::kDof);
     pair_bounds_.setZero(static_cast<Eigen::Index>(pairs.size()), R::kDof);
     for (Eigen::Index b = 0; b < nb; ++b)
@@ -68,6 +73,11 @@ class ContactDetector {
       for (int j = std::min(la, lc); j < std::max(la, lc); ++j)
         pair_bounds_(static_cast<Eigen::Index>(k), j) = body_bounds_(distal, j);
     }
+    body_rate_ = body_bounds_.rowwise().maxCoeff();
+    pair_rate_ = pairs.empty() ? Eigen::VectorXd() : pair_bounds_.rowwise().maxCoeff().eval();
+    boxes_.resize(robot.bodies().size());
+    body_out_.assign(boxes_.size(), 0);
+    pair_out_.assign(pairs.size(), 0);
   }
 
   const R& robot() const { return *robot_; }
@@ -79,7 +89,7 @@ class ContactDetector {
   bool feasible(const Configuration& q) const {
     if (!robot::withinLimits(*robot_, q)) return false;
     robot_->bodyPoses(q, std::span<geometry::Pose>(poses_));
-    return !scene::selfCollides(robot_->bodies(), poses_, robot_->selfCollisionPairs());
+    return !selfCollidesAtCurrentPoses();
   }
 
   /// Any robot body within the margin of an obstacle (boolean query, stops at the first).
@@ -96,30 +106,36 @@ class ContactDetector {
 
   /// Forget the free-motion certificate: the next probeStep probes in full.
   void beginMotion() const {
-    certified_ = certified_on_ = false;
+    certified_on_ = tracking_ = false;
     backoff_ = wait_ = skipped_ = 0;
   }
 
   /// probe(next) for the step dq that led to `next` along a motion (beginMotion() before its
-  /// first step), with the same answer: a step that the swept-motion bounds prove cannot have
+  /// first step), with the same answer. A step that the swept-motion bounds prove cannot have
   /// brought any body within the margin of an obstacle, nor two bodies of a self-collision pair
-  /// together, since the last full probe is Free without FK. Each Free full probe renews the
-  /// certificate from its poses (conservative advancement, Schwarzer, Saha & Latombe 2005).
+  /// together, since the certificate is Free without FK (conservative advancement, Schwarzer,
+  /// Saha & Latombe 2005); else only the bodies and pairs it no longer covers are queried, and
+  /// a Free answer renews it.
   Probe probeStep(const Configuration& next, const Configuration& dq) const {
-    if (certified_) {
-      if (!robot::withinLimits(*robot_, next)) return Probe::Infeasible;
-      if (advanceCertificate(dq)) {
-        ++skipped_;
-        ++certified_steps_;
-        return Probe::Free;
-      }
+    if (!tracking_) {
+      const Probe p = probe(next);
+      if (p == Probe::Free) maybeCertify();
+      return p;
     }
-    const Probe p = probe(next);
+    travel_ += dq.cwiseAbs();  // every step counts toward the swept bounds
+    travel_l1_ += dq.cwiseAbs().sum();
+    if (!robot::withinLimits(*robot_, next)) return Probe::Infeasible;
+    if (travel_l1_ < budget_ || !markExhausted()) {
+      ++skipped_;
+      ++certified_steps_;
+      return Probe::Free;
+    }
+    const Probe p = probeExhausted(next);
     if (p == Probe::Free) maybeCertify();
     return p;
   }
 
-  /// Steps probeStep answered from a certificate so far (diagnostics and tests).
+  /// Steps probeStep answered from a certificate so far (tests).
   std::int64_t certifiedSteps() const { return certified_steps_; }
 
   /// Full classification (limits, self-collision, contacts with normals and surfaces).
@@ -183,14 +199,28 @@ class ContactDetector {
     return out.empty() ? ContactStatus::Free : ContactStatus::Contact;
   }
 
-  // The bounds are exact arithmetic bounds, and every separation they are held against is one
-  // no query overstates: box gaps, or the boolean kernel probe() runs itself, with headroom.
-  // kSlack (0.1 µm) covers the rounding of the boxes and sums, orders above it.
+  // scene::selfCollides with each body's box once per configuration, not once per pair (pairs
+  // validated in the constructor); certify() reuses the boxes.
+  bool selfCollidesAtCurrentPoses() const {
+    const auto bodies = robot_->bodies();
+    for (std::size_t b = 0; b < poses_.size(); ++b)
+      boxes_[b] = geometry::aabb(bodies[b].shape, poses_[b]);
+    for (const auto& [a, c] : robot_->selfCollisionPairs()) {
+      const auto i = static_cast<std::size_t>(a), k = static_cast<std::size_t>(c);
+      if (!boxes_[i].overlaps(boxes_[k])) continue;
+      geometry::CollisionResult res;
+      if (geometry::collide(bodies[i].shape, poses_[i], bodies[k].shape, poses_[k], {}, res))
+        return true;
+    }
+    return false;
+  }
+
+  // The bounds are exact, and each separation they are held against is one no query overstates
+  // (box gaps, the boolean kernel); kSlack (0.1 µm) covers rounding, orders above it.
   static constexpr double kSlack = 1e-7;
 
-  // Where the clearance is too small to skip a single step (a sensor sliding along a wall),
-  // certifying is pure cost: after a certificate that skipped nothing the next 1, 3, 7, 8 Free
-  // probes do not certify. Only the speed depends on this, never an answer.
+  // Where no step can be skipped (a sensor along a wall) certifying is pure cost: after one that
+  // skipped nothing the next 1, 3, 7, 8 Free probes do not certify (speed only, never answers).
   void maybeCertify() const {
     if (certified_on_ && skipped_ == 0) backoff_ = std::min(2 * backoff_ + 1, 8);
     if (certified_on_ && skipped_ > 0) backoff_ = 0;
@@ -205,60 +235,144 @@ class ContactDetector {
     certify();
   }
 
-  // Pair separations start as box gaps and become exact distances (at the certificate's poses,
-  // kept in cert_poses_) only for a pair whose gap runs out: most pairs never need one.
+  // A certificate at the current poses and boxes. Within a motion the last one still bounds each
+  // body's clearance by its own less what it swept since (travel_ counts every step): a body that
+  // used less than half keeps the rest, no scene query. Pairs keep the larger of the rest and
+  // their box gap; an exact separation (at cert_poses_) only when that runs out.
   void certify() const {
-    const auto n = poses_.size();
-    const auto bodies = robot_->bodies();
-    boxes_.resize(n);
-    swept_.setZero(static_cast<Eigen::Index>(n));
-    clear_.resize(static_cast<Eigen::Index>(n));
-    for (std::size_t b = 0; b < n; ++b) {
-      boxes_[b] = geometry::aabb(bodies[b].shape, poses_[b]);
-      clear_[static_cast<Eigen::Index>(b)] = scene_->boxClearance(boxes_[b]) - margin_ - kSlack;
-    }
+    const auto n = static_cast<Eigen::Index>(poses_.size());
     const auto& pairs = robot_->selfCollisionPairs();
     const auto np = static_cast<Eigen::Index>(pairs.size());
-    pair_clear_.resize(np);
-    pair_swept_.setZero(np);
-    pair_exact_.assign(pairs.size(), 0);
+    if (!tracking_) {
+      clear_.setConstant(n, -1.0);
+      pair_clear_.setConstant(np, -1.0);
+      travel_.setZero();
+    }
+    sweep(body_bounds_, swept_);
+    for (Eigen::Index b = 0; b < n; ++b) {
+      const double left = clear_[b] - swept_[b];
+      clear_[b] =
+          left >= 0.5 * clear_[b] && left > 0.0
+              ? left
+              : scene_->boxClearance(boxes_[static_cast<std::size_t>(b)]) - margin_ - kSlack;
+    }
+    sweep(pair_bounds_, pair_swept_);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto a = static_cast<std::size_t>(pairs[k].first);
       const auto c = static_cast<std::size_t>(pairs[k].second);
-      pair_clear_[static_cast<Eigen::Index>(k)] = boxes_[a].gap(boxes_[c]) - kSlack;
+      const auto i = static_cast<Eigen::Index>(k);
+      pair_clear_[i] = std::max(pair_clear_[i] - pair_swept_[i], boxes_[a].gap(boxes_[c]) - kSlack);
     }
+    pair_exact_.assign(pairs.size(), 0);
+    travel_.setZero();
+    travel_l1_ = 0.0;
+    swept_.setZero();
+    pair_swept_.setZero();
     cert_poses_ = poses_;
-    certified_ = true;
+    tracking_ = true;
+    refreshBudget();
   }
 
-  // Adds the step's swept bound to every body and pair; false (and the certificate dropped) as
-  // soon as a body may have used up its clearance or a pair its separation.
-  bool advanceCertificate(const Configuration& dq) const {
-    const Configuration step = dq.cwiseAbs();
-    swept_.noalias() += body_bounds_ * step;
-    if (!(swept_.array() < clear_.array()).all()) return certified_ = false;
-    pair_swept_.noalias() += pair_bounds_ * step;
-    if ((pair_swept_.array() < pair_clear_.array()).all()) return true;
+  // The joint travel Σ_j |Δq_j| the certificate admits with one comparison per step: body b
+  // sweeps at most rate_b (its largest bound) per unit of it, so below the least room / rate_b
+  // every body and pair is clear. A body that cannot move (rate 0) needs a positive clearance.
+  void refreshBudget() const {  // swept_ and pair_swept_ are those of travel_
+    double room = std::numeric_limits<double>::infinity();
+    auto limit = [&room](double clear, double swept, double rate) {
+      const double left = clear - swept;
+      if (rate > 0.0)
+        room = std::min(room, left / rate);
+      else if (!(left > 0.0))
+        room = -std::numeric_limits<double>::infinity();
+    };
+    for (Eigen::Index b = 0; b < swept_.size(); ++b) limit(clear_[b], swept_[b], body_rate_[b]);
+    for (Eigen::Index k = 0; k < pair_clear_.size(); ++k)
+      limit(pair_clear_[k], pair_swept_[k], pair_rate_[k]);
+    budget_ = travel_l1_ + room;
+  }
+
+  // Marks the bodies and pairs that may have used up their clearance (a pair gets one exact
+  // separation first); false, with a new travel budget, when none has.
+  bool markExhausted() const {
+    sweep(body_bounds_, swept_);
+    bool any = false;
+    for (Eigen::Index b = 0; b < swept_.size(); ++b)
+      any |= (body_out_[static_cast<std::size_t>(b)] = !(swept_[b] < clear_[b]));
     const auto& pairs = robot_->selfCollisionPairs();
-    const auto bodies = robot_->bodies();
+    sweep(pair_bounds_, pair_swept_);
     for (Eigen::Index k = 0; k < pair_swept_.size(); ++k) {
-      if (pair_swept_[k] < pair_clear_[k]) continue;
       const auto u = static_cast<std::size_t>(k);
-      if (pair_exact_[u]) return certified_ = false;
-      const auto a = static_cast<std::size_t>(pairs[u].first);
-      const auto c = static_cast<std::size_t>(pairs[u].second);
-      // The boolean kernel probe() uses, with headroom for the steps to come: it never reports
-      // a separation that is not there, where a GJK distance may overstate one.
-      const double room = 2.0 * pair_swept_[k] + margin_;
-      geometry::CollisionResult hit;
-      if (geometry::collide(bodies[a].shape, cert_poses_[a], bodies[c].shape, cert_poses_[c],
-                            {false, room}, hit))
-        return certified_ = false;
-      pair_clear_[k] = room - kSlack;
-      pair_exact_[u] = 1;
-      if (!(pair_swept_[k] < pair_clear_[k])) return certified_ = false;
+      pair_out_[u] = !(pair_swept_[k] < pair_clear_[k]);
+      if (pair_out_[u] && !pair_exact_[u]) {
+        pair_exact_[u] = 1;
+        const double room =
+            confirmedSeparation(static_cast<std::size_t>(pairs[u].first),
+                                static_cast<std::size_t>(pairs[u].second), pair_swept_[k]);
+        if (room >= 0.0) pair_clear_[k] = room - kSlack;
+        pair_out_[u] = !(pair_swept_[k] < pair_clear_[k]);
+      }
+      any |= pair_out_[u];
     }
-    return true;
+    if (!any) refreshBudget();
+    return any;
+  }
+
+  // probe(q) with the marked bodies' and pairs' queries only (the rest are proven clear).
+  Probe probeExhausted(const Configuration& q) const {
+    robot_->bodyPoses(q, std::span<geometry::Pose>(poses_));
+    const auto bodies = robot_->bodies();
+    for (std::size_t b = 0; b < poses_.size(); ++b)
+      boxes_[b] = geometry::aabb(bodies[b].shape, poses_[b]);
+    const auto& pairs = robot_->selfCollisionPairs();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (!pair_out_[k]) continue;
+      const auto a = static_cast<std::size_t>(pairs[k].first);
+      const auto c = static_cast<std::size_t>(pairs[k].second);
+      geometry::CollisionResult res;
+      if (boxes_[a].overlaps(boxes_[c]) &&
+          geometry::collide(bodies[a].shape, poses_[a], bodies[c].shape, poses_[c], {}, res))
+        return Probe::Infeasible;
+    }
+    scene::ContactQuery query;
+    query.enable_contact = false;
+    query.security_margin = margin_;
+    query.stop_at_first = true;
+    const std::span<const geometry::Pose> poses(poses_);
+    for (std::size_t b = 0; b < poses.size(); ++b) {
+      if (!body_out_[b]) continue;
+      contacts_.clear();
+      if (scene::collideBodies(*scene_, bodies.subspan(b, 1), poses.subspan(b, 1), query,
+                               contacts_))
+        return Probe::Touch;
+    }
+    return Probe::Free;
+  }
+
+  // What each row of bounds (body or pair) swept over travel_: Eigen's dynamic-size product was
+  // a seventh of ConCERRT's time here, a loop over the fixed joint count is not.
+  void sweep(const Bounds& bounds, Eigen::VectorXd& out) const {
+    out.resize(bounds.rows());
+    for (Eigen::Index r = 0; r < bounds.rows(); ++r) {
+      double s = 0.0;
+      for (int j = 0; j < R::kDof; ++j) s += bounds(r, j) * travel_[j];
+      out[r] = s;
+    }
+  }
+
+  // A separation of bodies a and c at cert_poses_ that the boolean kernel confirms (a GJK
+  // distance may overstate one), or -1: most of the distance first, so a pair whose boxes
+  // overlap (the long diagonal capsules) lasts many steps; else twice what it swept.
+  double confirmedSeparation(std::size_t a, std::size_t c, double swept) const {
+    const auto& A = robot_->bodies()[a].shape;
+    const auto& C = robot_->bodies()[c].shape;
+    geometry::DistanceResult d;
+    const double far = 0.9 * geometry::distance(A, cert_poses_[a], C, cert_poses_[c], {false}, d);
+    for (const double room : {far, 2.0 * swept + margin_}) {
+      if (!(room > swept)) continue;
+      geometry::CollisionResult hit;
+      if (!geometry::collide(A, cert_poses_[a], C, cert_poses_[c], {false, room}, hit)) return room;
+    }
+    return -1.0;
   }
 
   const R* robot_;
@@ -266,18 +380,20 @@ class ContactDetector {
   double margin_;
   std::vector<char> sensor_;
   mutable std::vector<geometry::Pose> poses_;
+  mutable std::vector<geometry::Aabb> boxes_;  ///< of poses_, after feasible() and probeStep
   mutable std::vector<scene::BodyContact> contacts_;
-  // The free-motion certificate (probeStep): per body its box, how far it may have moved since
-  // the certificate and how far it may move in all; per self-collision pair the separation.
-  mutable bool certified_ = false;
-  mutable bool certified_on_ = false;  ///< the last full probe certified (backoff bookkeeping)
+  // The free-motion certificate (probeStep): per body and pair a clearance and what it swept
+  // over the joint travel since the certificate (per joint and summed).
+  mutable bool certified_on_ = false;  ///< the last Free probe certified (backoff bookkeeping)
+  mutable bool tracking_ = false;      ///< a certificate of this motion exists
   mutable int skipped_ = 0, backoff_ = 0, wait_ = 0;
   mutable std::int64_t certified_steps_ = 0;
-  mutable std::vector<geometry::Aabb> boxes_;
-  using Bounds = Eigen::Matrix<double, Eigen::Dynamic, R::kDof>;
-  Bounds body_bounds_, pair_bounds_;  ///< bodies x dof and pairs x dof swept-motion bounds
+  Bounds body_bounds_, pair_bounds_;       ///< bodies x dof and pairs x dof swept-motion bounds
+  Eigen::VectorXd body_rate_, pair_rate_;  ///< their row maxima
+  mutable Configuration travel_ = Configuration::Zero();
+  mutable double travel_l1_ = 0.0, budget_ = 0.0;
   mutable Eigen::VectorXd swept_, clear_, pair_clear_, pair_swept_;
-  mutable std::vector<char> pair_exact_;
+  mutable std::vector<char> pair_exact_, body_out_, pair_out_;  ///< out: may have used it up
   mutable std::vector<geometry::Pose> cert_poses_;
 };
 
