@@ -26,6 +26,16 @@ ECE_INLINE int robotDof(const std::string& type) {
 
 namespace detail {
 
+/// start.distribution: "normal" (default, the paper's truncated normal) or "uniform" (true).
+inline bool uniformStart(const Node& start) {
+  const auto d = start.optional("distribution");
+  if (!d) return false;
+  const std::string v = d->string();
+  if (v != "normal" && v != "uniform")
+    d->failValue("unknown start distribution (expected \"normal\" or \"uniform\")");
+  return v == "uniform";
+}
+
 /// Scale for angles of an object with an optional sibling "unit": "rad" (default) | "deg".
 /// `revolute`: every joint is (a URDF chain with a prismatic joint takes radians and metres).
 inline double angleScale(const Node& obj, bool revolute) {
@@ -130,12 +140,7 @@ inline scene::Problem parseProblem(const Node& root, const std::string& file,
   const double ks = angleScale(start, revolute);
   p.start.mean = start.child("mean").vector(dof) * ks;
   p.start.sigma_init = start.child("sigma_init").nonNegativeVector(dof, true) * ks;
-  if (auto d = start.optional("distribution")) {
-    const std::string v = d->string();
-    if (v != "normal" && v != "uniform")
-      d->failValue("unknown start distribution (expected \"normal\" or \"uniform\")");
-    p.start.uniform = v == "uniform";
-  }
+  p.start.uniform = uniformStart(start);
 
   const Node goal = root.child("goal");
   goal.allowOnly({"configuration", "tolerance", "unit"});
