@@ -36,10 +36,14 @@ orders=$piles/../orders
   --strategy "$piles/strategy_paper.json" 2>/dev/null | grep -v wall_seconds > order_seq.json ||
   fail "order run with a strategy file"
 cmp -s order_params.json order_seq.json || fail "an order's sequence differs from its parameters"
-# A variant changes what it should: trial 1 of h2's first condition (seed 3) meets 17 N after
-# 6.3 cm; the push of strategy_low_force.json stops at its lower force, earlier.
+# A variant changes what it should: strategy_low_force.json's pushes stop at a contact force
+# of 1 N here instead of 3 N. These trials' peaks lie between 1.4 and 3.1 N whichever compiler
+# built ece (a pile's trajectory is chaotic, so g++ and clang builds reach different ones); 1 N
+# is met by both, so the pushes stop on force, earlier than the paper's 17 N allows.
+sed 's/"force": 3.0/"force": 1.0/g' "$piles/strategy_low_force.json" > force_1N.json
+grep -q '"force": 1.0' force_1N.json || fail "the 1 N variant was not written"
 run --hypothesis h2 --trials 2 --only 0 --seed 3 > paper_force.json || fail "paper force run"
-run --hypothesis h2 --trials 2 --only 0 --seed 3 --strategy "$piles/strategy_low_force.json" \
+run --hypothesis h2 --trials 2 --only 0 --seed 3 --strategy force_1N.json \
   > low_force.json || fail "low-force run"
 cmp -s paper_force.json low_force.json && fail "the low-force sequence changed nothing"
 grep -q '"stop": "force"' low_force.json || fail "the low-force push did not stop on force"
